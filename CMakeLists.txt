@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.20)
+project(hanim VERSION 0.1.0 LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(HANIM_BUILD_VIEWER "Build the Coin3D/SoQt viewer" ON)
+option(HANIM_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
+option(HANIM_BUILD_TESTS "Build the doctest suites" ON)
+option(HANIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HANIM_WERROR "Treat warnings as errors" OFF)
+message(STATUS "hanim: HANIM_BUILD_VIEWER=${HANIM_BUILD_VIEWER} HANIM_BUILD_BENCHMARKS=${HANIM_BUILD_BENCHMARKS} "
+               "HANIM_BUILD_TESTS=${HANIM_BUILD_TESTS} HANIM_SANITIZE=${HANIM_SANITIZE} HANIM_WERROR=${HANIM_WERROR}")
+
+add_library(hanim_warnings INTERFACE)
+target_compile_options(hanim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+                       $<$<BOOL:${HANIM_WERROR}>:-Werror>)
+if(HANIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(LibXml2 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+# hanim::core = parser + hanim + ik. Sources are picked up by folder so adding a file needs no
+# edit here; tests/<folder>/*_test.cpp likewise.
+file(GLOB HANIM_CORE_SOURCES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/parser/*.cpp ${PROJECT_SOURCE_DIR}/parser/detail/*.cpp
+     ${PROJECT_SOURCE_DIR}/hanim/*.cpp ${PROJECT_SOURCE_DIR}/hanim/detail/*.cpp
+     ${PROJECT_SOURCE_DIR}/anim/*.cpp ${PROJECT_SOURCE_DIR}/anim/detail/*.cpp
+     ${PROJECT_SOURCE_DIR}/ik/*.cpp ${PROJECT_SOURCE_DIR}/ik/detail/*.cpp)
+add_library(hanim_core ${HANIM_CORE_SOURCES})
+add_library(hanim::core ALIAS hanim_core)
+target_include_directories(hanim_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
+target_link_libraries(hanim_core PUBLIC Eigen3::Eigen PRIVATE LibXml2::LibXml2 ZLIB::ZLIB hanim_warnings)
+
+if(HANIM_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()
+add_subdirectory(cli)
+
+if(HANIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HANIM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+include(GNUInstallDirs)
+install(TARGETS hanim_core EXPORT hanimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY parser hanim ik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(EXPORT hanimTargets NAMESPACE hanim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hanim)
+file(WRITE ${PROJECT_BINARY_DIR}/hanimConfig.cmake
+     "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3)\ninclude(\${CMAKE_CURRENT_LIST_DIR}/hanimTargets.cmake)\n")
+install(FILES ${PROJECT_BINARY_DIR}/hanimConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hanim)

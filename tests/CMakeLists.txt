@@ -1,0 +1,24 @@
+find_package(doctest REQUIRED)
+include(doctest)
+
+# One binary per folder of tests/ (parser_tests, hanim_tests, ...), run from the project root so
+# that ../shared/... paths work as they do for users.
+foreach(suite parser hanim anim ik cli viewer)
+  file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
+  if(NOT suite_sources)
+    continue()
+  endif()
+  if(suite STREQUAL "viewer" AND NOT TARGET hanim_viewer)
+    continue()
+  endif()
+  add_executable(${suite}_tests ${suite_sources} ${CMAKE_CURRENT_SOURCE_DIR}/doctest_main.cpp)
+  target_link_libraries(${suite}_tests PRIVATE hanim::core doctest::doctest hanim_warnings)
+  if(suite STREQUAL "viewer")
+    target_link_libraries(${suite}_tests PRIVATE hanim_viewer)
+  endif()
+  target_compile_definitions(${suite}_tests PRIVATE
+    HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HANIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    HANIM_CLI="$<TARGET_FILE:hanim>")
+  doctest_discover_tests(${suite}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                         TEST_PREFIX "${suite}: ")
+endforeach()

@@ -1,0 +1,1 @@
+# The Coin3D viewer library (hanim_viewer) is added with the viewer issue.
