@@ -1,0 +1,52 @@
+#include "hanim/forward_kinematics.h"
+
+namespace hanim {
+
+void resizeGlobals(const Humanoid& h, Globals& out) {
+  const auto n = static_cast<std::size_t>(h.jointCount());
+  out.joints.resize(n);
+  out.world.resize(n);
+  out.centers.resize(n);
+  out.worldCenters.resize(n);
+  out.sites.resize(h.sites.size());
+  out.worldSites.resize(h.sites.size());
+}
+
+bool computeJointMatrices(const Humanoid& h, const Pose& pose, std::span<Affine> out) {
+  const int n = h.jointCount();
+  if (static_cast<int>(out.size()) != n || pose.jointCount() != n ||
+      static_cast<int>(pose.translation.size()) != n || static_cast<int>(pose.scale.size()) != n)
+    return false;
+  const int* parents = h.parents.data();
+  for (int i = 0; i < n; ++i) {
+    Affine local = x3dTransform(pose.translation[i], pose.rotation[i], pose.scale[i],
+                                h.scaleOrientations[i], h.centers[i]);
+    if (h.hasOffset[i]) local = h.offsets[i] * local;
+    const int p = parents[i];
+    out[i] = p >= 0 ? out[p] * local : local;
+  }
+  return true;
+}
+
+bool computeGlobals(const Humanoid& h, const Pose& pose, Globals& out) {
+  if (out.joints.size() != h.parents.size() || out.sites.size() != h.sites.size())
+    resizeGlobals(h, out);
+  if (!computeJointMatrices(h, pose, out.joints)) return false;
+  out.humanoidToWorld = h.enclosing * x3dTransform(pose.humanoid);
+  const Affine& w = out.humanoidToWorld;
+  for (int i = 0; i < h.jointCount(); ++i) {
+    out.world[i] = w * out.joints[i];
+    out.centers[i] = out.joints[i] * h.centers[i];
+    out.worldCenters[i] = w * out.centers[i];
+  }
+  for (std::size_t s = 0; s < h.sites.size(); ++s) {
+    const Site& site = h.sites[s];
+    Affine m = site.offset * x3dTransform(site.local);
+    if (site.joint >= 0) m = out.joints[site.joint] * m;
+    out.sites[s] = m.translation();
+    out.worldSites[s] = w * out.sites[s];
+  }
+  return true;
+}
+
+}  // namespace hanim
