@@ -1,0 +1,100 @@
+// hanim info FILE [--json]: what a file holds.
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "cli/commands.h"
+#include "cli/diagnostics_output.h"
+#include "parser/read.h"
+
+namespace hanim::cli {
+namespace {
+
+struct Opts {
+  std::string file;
+  bool json = false;
+};
+
+void countProtos(const parser::Body& body, std::vector<std::string>& names, bool top) {
+  for (const auto& s : body.statements)
+    if (auto* p = std::get_if<std::shared_ptr<parser::ProtoDecl>>(&s); p && *p) {
+      names.push_back(std::string((*p)->external ? "EXTERNPROTO " : "PROTO ") + (*p)->name +
+                      (top ? "" : " (nested)"));
+      if (!(*p)->external) countProtos((*p)->body, names, false);
+    }
+}
+
+int run(const Opts& o) {
+  parser::ReadResult r = parser::readScene(o.file);
+  const parser::Scene& sc = r.scene;
+  std::map<std::string, int> nodeCounts;
+  std::vector<std::string> defs;
+  std::set<std::string> seenDefs;
+  parser::forEachNode(sc.body, [&](const parser::NodePtr& n) {
+    ++nodeCounts[n->type];
+    if (!n->def.empty() && seenDefs.insert(n->def).second) defs.push_back(n->def);
+  });
+  std::vector<std::string> protos;
+  countProtos(sc.body, protos, true);
+  std::size_t routes = 0, imports = 0, exports = 0;
+  for (const auto& s : sc.body.statements) {
+    routes += std::holds_alternative<parser::Route>(s);
+    imports += std::holds_alternative<parser::Import>(s);
+    exports += std::holds_alternative<parser::Export>(s);
+  }
+  bool unreadable = sc.body.statements.empty() && r.diagnostics.hasErrors();
+
+  if (o.json) {
+    nlohmann::json j;
+    j["file"] = o.file;
+    j["encoding"] = std::string(parser::encodingName(sc.encoding));
+    j["version"] = sc.version;
+    j["profile"] = sc.profile;
+    nlohmann::json comps = nlohmann::json::array();
+    for (const auto& c : sc.components) comps.push_back({{"name", c.name}, {"level", c.level}});
+    j["components"] = comps;
+    j["node_counts"] = nodeCounts;
+    j["def_names"] = defs;
+    j["protos"] = protos.size();
+    j["proto_names"] = protos;
+    j["routes"] = routes;
+    j["imports"] = imports;
+    j["exports"] = exports;
+    j["diagnostics"] = diagnosticsJson(r.diagnostics);
+    std::cout << j.dump(2) << '\n';
+  } else {
+    printDiagnostics(r.diagnostics);
+    std::cout << o.file << ": " << parser::encodingName(sc.encoding) << " " << sc.version;
+    if (!sc.profile.empty()) std::cout << ", profile " << sc.profile;
+    std::cout << '\n';
+    if (!sc.components.empty()) {
+      std::cout << "components:";
+      for (const auto& c : sc.components) std::cout << ' ' << c.name << ':' << c.level;
+      std::cout << '\n';
+    }
+    std::size_t total = 0;
+    for (const auto& [k, v] : nodeCounts) total += static_cast<std::size_t>(v);
+    std::cout << "nodes: " << total << " (" << nodeCounts.size() << " types)\n";
+    for (const auto& [k, v] : nodeCounts) std::cout << "  " << k << ' ' << v << '\n';
+    std::cout << "DEF names: " << defs.size() << '\n';
+    std::cout << "PROTOs: " << protos.size() << '\n';
+    for (const auto& p : protos) std::cout << "  " << p << '\n';
+    std::cout << "ROUTEs: " << routes << '\n';
+    if (imports || exports) std::cout << "IMPORTs: " << imports << ", EXPORTs: " << exports << '\n';
+  }
+  if (unreadable) return kExitUnreadable;
+  return r.diagnostics.hasErrors() ? kExitErrors : kExitOk;
+}
+
+}  // namespace
+
+void addInfoCommand(CLI::App& app, int& exitCode) {
+  auto opts = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand("info", "Describe a VRML/X3D file: encoding, nodes, PROTOs, ROUTEs");
+  cmd->add_option("FILE", opts->file, "Input file (.wrl .x3dv .x3d, gzip too; - for stdin)")
+      ->required();
+  cmd->add_flag("--json", opts->json, "Machine-readable output");
+  cmd->callback([opts, &exitCode] { exitCode = run(*opts); });
+}
+
+}  // namespace hanim::cli
