@@ -41,7 +41,7 @@ add_library(hanim_core ${HANIM_CORE_SOURCES})
 add_library(hanim::core ALIAS hanim_core)
 target_include_directories(hanim_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
-target_link_libraries(hanim_core PUBLIC Eigen3::Eigen PRIVATE LibXml2::LibXml2 ZLIB::ZLIB hanim_warnings)
+target_link_libraries(hanim_core PUBLIC Eigen3::Eigen PRIVATE LibXml2::LibXml2 ZLIB::ZLIB $<BUILD_INTERFACE:hanim_warnings>)
 
 if(HANIM_BUILD_VIEWER)
   add_subdirectory(viewer)
@@ -61,5 +61,5 @@ install(TARGETS hanim_core EXPORT hanimTargets ARCHIVE DESTINATION ${CMAKE_INSTA
 install(DIRECTORY parser hanim ik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(EXPORT hanimTargets NAMESPACE hanim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hanim)
 file(WRITE ${PROJECT_BINARY_DIR}/hanimConfig.cmake
-     "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3)\ninclude(\${CMAKE_CURRENT_LIST_DIR}/hanimTargets.cmake)\n")
+     "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3)\nfind_dependency(LibXml2)\nfind_dependency(ZLIB)\ninclude(\${CMAKE_CURRENT_LIST_DIR}/hanimTargets.cmake)\n")
 install(FILES ${PROJECT_BINARY_DIR}/hanimConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hanim)
