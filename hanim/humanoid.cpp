@@ -13,15 +13,15 @@ using detail::readNodes;
 using parser::Node;
 using parser::NodePtr;
 
-constexpr std::initializer_list<std::string_view> kJointFields = {
+constexpr std::string_view kJointFields[] = {
     "name", "center", "rotation", "translation", "scale", "scaleOrientation", "llimit",
     "ulimit", "limitOrientation", "stiffness", "skinCoordIndex", "skinCoordWeight",
     "displacers", "children", "bboxCenter", "bboxSize", "metadata", "description", "visible",
     "bboxDisplay"};
-constexpr std::initializer_list<std::string_view> kSegmentFields = {
+constexpr std::string_view kSegmentFields[] = {
     "name", "mass", "centerOfMass", "momentsOfInertia", "coord", "displacers", "children",
     "bboxCenter", "bboxSize", "metadata", "description", "visible", "bboxDisplay"};
-constexpr std::initializer_list<std::string_view> kHumanoidFields = {
+constexpr std::string_view kHumanoidFields[] = {
     "name", "version", "info", "loa", "skeletalConfiguration", "translation", "rotation",
     "scale", "scaleOrientation", "center", "skeleton", "humanoidBody", "joints", "segments",
     "sites", "viewpoints", "skin", "skinCoord", "skinNormal", "skinBindingCoords",

@@ -102,7 +102,7 @@ TransformFields readTransformFields(const Node& n) {
 }
 
 std::vector<parser::Field> extraFields(const Node& n,
-                                       std::initializer_list<std::string_view> known) {
+                                       std::span<const std::string_view> known) {
   auto isKnown = [&](std::string_view name) {
     return std::find(known.begin(), known.end(), name) != known.end();
   };

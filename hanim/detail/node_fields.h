@@ -3,7 +3,7 @@
 #pragma once
 
 #include <cstdint>
-#include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,6 +34,6 @@ TransformFields readTransformFields(const parser::Node& n);
 
 // Fields given on the node or by its PROTO interface whose names are not in `known`.
 std::vector<parser::Field> extraFields(const parser::Node& n,
-                                       std::initializer_list<std::string_view> known);
+                                       std::span<const std::string_view> known);
 
 }  // namespace hanim::detail
