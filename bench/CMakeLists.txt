@@ -1,1 +1,12 @@
-# Benchmarks are added per issue (bench/read_scene, ...).
+find_package(benchmark REQUIRED)
+
+# bench/read_scene: our readers side by side with libxml2's bare parse and Coin's SoDB::readAll.
+add_executable(read_scene read_scene.cpp bench_json.cpp)
+target_link_libraries(read_scene PRIVATE hanim::core benchmark::benchmark LibXml2::LibXml2)
+target_include_directories(read_scene PRIVATE ${PROJECT_SOURCE_DIR})
+find_package(Coin CONFIG QUIET)
+if(Coin_FOUND)
+  target_link_libraries(read_scene PRIVATE Coin::Coin)
+  target_compile_definitions(read_scene PRIVATE HANIM_BENCH_HAVE_COIN=1)
+endif()
+target_compile_definitions(read_scene PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -90,7 +90,8 @@ int run(const Opts& o) {
 
 void addInfoCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<Opts>();
-  CLI::App* cmd = app.add_subcommand("info", "Describe a VRML/X3D file: encoding, nodes, PROTOs, ROUTEs");
+  CLI::App* cmd =
+      app.add_subcommand("info", "Describe a VRML/X3D file: encoding, nodes, PROTOs, ROUTEs");
   cmd->add_option("FILE", opts->file, "Input file (.wrl .x3dv .x3d, gzip too; - for stdin)")
       ->required();
   cmd->add_flag("--json", opts->json, "Machine-readable output");

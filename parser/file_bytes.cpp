@@ -39,8 +39,8 @@ bool gunzip(std::string_view in, std::string& out, std::size_t maxBytes, std::st
     }
     if (rc == Z_STREAM_END) {
       // Another gzip member may follow (concatenated files).
-      if (zs.avail_in > 0 && isGzip(std::string_view(reinterpret_cast<char*>(zs.next_in),
-                                                     zs.avail_in))) {
+      if (zs.avail_in > 0 &&
+          isGzip(std::string_view(reinterpret_cast<char*>(zs.next_in), zs.avail_in))) {
         inflateReset(&zs);
         continue;
       }
@@ -48,16 +48,15 @@ bool gunzip(std::string_view in, std::string& out, std::size_t maxBytes, std::st
     }
     if (rc == Z_OK) {
       if (zs.avail_in == 0 && zs.avail_out != 0) {
-        error = "truncated gzip stream (after " + std::to_string(out.size()) +
-                " decompressed bytes)";
+        error =
+            "truncated gzip stream (after " + std::to_string(out.size()) + " decompressed bytes)";
         ok = false;
         break;
       }
       continue;
     }
     if (rc == Z_BUF_ERROR && zs.avail_in == 0) {
-      error = "truncated gzip stream (after " + std::to_string(out.size()) +
-              " decompressed bytes)";
+      error = "truncated gzip stream (after " + std::to_string(out.size()) + " decompressed bytes)";
     } else {
       error = std::string("corrupt gzip stream: ") + (zs.msg ? zs.msg : "inflate failed");
     }

@@ -59,8 +59,8 @@ LocalUrl resolveLocalUrl(const std::string& baseFile, const std::string& url, bo
     return r;
   }
   std::error_code ec;
-  fs::path base = baseFile.empty() || baseFile == "-" ? fs::current_path(ec)
-                                                      : fs::path(baseFile).parent_path();
+  fs::path base =
+      baseFile.empty() || baseFile == "-" ? fs::current_path(ec) : fs::path(baseFile).parent_path();
   if (base.empty()) base = ".";
   fs::path dir = fs::absolute(base, ec);
   fs::path target = fs::path(u).is_absolute() ? fs::path(u) : dir / u;
@@ -78,7 +78,8 @@ LocalUrl resolveLocalUrl(const std::string& baseFile, const std::string& url, bo
     fs::path realDir = fs::weakly_canonical(dir, ec);
     fs::path realTarget = fs::weakly_canonical(target, ec);
     if (!ec && !isWithin(realDir, realTarget)) {
-      r.refusal = "URL '" + url + "' leads outside the model's folder through a link and is refused";
+      r.refusal =
+          "URL '" + url + "' leads outside the model's folder through a link and is refused";
       return r;
     }
   }

@@ -45,8 +45,8 @@ std::shared_ptr<ReadResult> readExternFile(const std::string& path, ExternContex
       return nullptr;
     }
   if (static_cast<int>(ctx.stack.size()) >= ctx.options.limits.maxExternDepth) {
-    error = "EXTERNPROTO files nest deeper than " +
-            std::to_string(ctx.options.limits.maxExternDepth);
+    error =
+        "EXTERNPROTO files nest deeper than " + std::to_string(ctx.options.limits.maxExternDepth);
     return nullptr;
   }
   std::string bytes;
@@ -65,8 +65,8 @@ void checkInterfaces(const ProtoDecl& ext, const ProtoDecl& target, const std::s
     std::string where = "PROTO '" + target.name + "' in " + targetFile;
     if (!t) {
       diags.error("externproto-field-missing", file, f.loc,
-                  "EXTERNPROTO '" + ext.name + "' declares field '" + f.name + "', which " +
-                      where + " does not have");
+                  "EXTERNPROTO '" + ext.name + "' declares field '" + f.name + "', which " + where +
+                      " does not have");
     } else if (t->type != f.type) {
       diags.error("externproto-type-mismatch", file, f.loc,
                   "EXTERNPROTO '" + ext.name + "' declares '" + f.name + "' as " +
@@ -75,8 +75,8 @@ void checkInterfaces(const ProtoDecl& ext, const ProtoDecl& target, const std::s
     } else if (t->access != f.access) {
       diags.error("externproto-access-mismatch", file, f.loc,
                   "EXTERNPROTO '" + ext.name + "' declares '" + f.name + "' as " +
-                      std::string(accessTypeName(f.access)) + ", but " + where +
-                      " declares it " + std::string(accessTypeName(t->access)));
+                      std::string(accessTypeName(f.access)) + ", but " + where + " declares it " +
+                      std::string(accessTypeName(t->access)));
     }
   }
 }

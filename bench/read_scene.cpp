@@ -1,0 +1,108 @@
+// bench/read_scene: our scene readers against libxml2's bare parse (X3D XML) and Coin's
+// SoDB::readAll (VRML97) on the same bytes, all from memory. Ends with one JSON line per file
+// and reader: {"file": …, "reader": "hanim"|"libxml2"|"coin", "median_ms": …}.
+#include <benchmark/benchmark.h>
+#include <libxml/parser.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bench/bench_json.h"
+#include "parser/file_bytes.h"
+#include "parser/read.h"
+
+#ifdef HANIM_BENCH_HAVE_COIN
+#include <Inventor/SoDB.h>
+#include <Inventor/SoInput.h>
+#include <Inventor/nodes/SoSeparator.h>
+#endif
+
+namespace {
+
+struct Input {
+  std::string rel;  // relative to ../shared/models/external
+  bool xml, coin;   // which peers apply
+};
+
+const Input kInputs[] = {
+    {"mccf/JinLOA4Animated.x3d", true, false},
+    {"freewrl/nancy_h-anim.wrl", false, true},
+    {"openhrp3/sample1.wrl", false, true},
+    {"jshumanoids/JinLOA4_new_graal.wrl", false, false},  // Coin rejects its X3D nodes
+};
+
+std::string load(const std::filesystem::path& p) {
+  std::string bytes, error;
+  if (!hanim::parser::readFileBytes(p.string(), bytes, std::size_t{1} << 30, error)) return {};
+  return bytes;
+}
+
+// Medians over repetitions, in milliseconds.
+void configure(benchmark::internal::Benchmark* b) {
+  b->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  std::filesystem::path root =
+      std::filesystem::path(HANIM_SOURCE_DIR) / ".." / "shared" / "models" / "external";
+  static std::vector<std::pair<std::string, std::string>> files;  // (name, bytes)
+  for (const Input& in : kInputs) {
+    std::string bytes = load(root / in.rel);
+    if (bytes.empty()) {
+      std::fprintf(stderr, "read_scene: skipping %s (not found)\n", in.rel.c_str());
+      continue;
+    }
+    files.emplace_back(in.rel, std::move(bytes));
+    const std::string& name = files.back().first;
+    const std::string* data = &files.back().second;
+    std::string path = (root / in.rel).string();
+    configure(
+        benchmark::RegisterBenchmark(("hanim/" + name).c_str(), [data, path](benchmark::State& st) {
+          for (auto _ : st) {
+            auto r = hanim::parser::readSceneFromMemory(*data, path);
+            benchmark::DoNotOptimize(r.scene.body.statements.data());
+            if (!r.ok()) st.SkipWithError("read failed");
+          }
+        }));
+    if (in.xml) {
+      configure(
+          benchmark::RegisterBenchmark(("libxml2/" + name).c_str(), [data](benchmark::State& st) {
+            for (auto _ : st) {
+              xmlDocPtr doc = xmlReadMemory(data->data(), static_cast<int>(data->size()), "in.x3d",
+                                            nullptr, XML_PARSE_NONET | XML_PARSE_BIG_LINES);
+              benchmark::DoNotOptimize(doc);
+              xmlFreeDoc(doc);
+            }
+          }));
+    }
+#ifdef HANIM_BENCH_HAVE_COIN
+    if (in.coin) {
+      configure(
+          benchmark::RegisterBenchmark(("coin/" + name).c_str(), [data](benchmark::State& st) {
+            SoDB::init();
+            for (auto _ : st) {
+              SoInput input;
+              input.setBuffer(data->data(), data->size());
+              SoSeparator* sep = SoDB::readAll(&input);
+              if (!sep) {
+                st.SkipWithError("Coin could not read the file");
+                break;
+              }
+              sep->ref();
+              sep->unref();
+            }
+          }));
+    }
+#endif
+  }
+  hanim::bench::MedianCollector reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.printJsonLines("reader");
+  benchmark::Shutdown();
+  return 0;
+}
