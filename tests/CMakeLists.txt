@@ -16,6 +16,12 @@ foreach(suite parser hanim anim ik cli viewer)
   if(suite STREQUAL "viewer")
     target_link_libraries(${suite}_tests PRIVATE hanim_viewer)
   endif()
+  if(suite STREQUAL "cli")
+    # The CLI tests run the real program and read its --json output.
+    find_package(nlohmann_json REQUIRED)
+    target_link_libraries(${suite}_tests PRIVATE nlohmann_json::nlohmann_json)
+    add_dependencies(${suite}_tests hanim)
+  endif()
   target_compile_definitions(${suite}_tests PRIVATE
     HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HANIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
     HANIM_CLI="$<TARGET_FILE:hanim>")
