@@ -17,13 +17,32 @@ bool computeJointMatrices(const Humanoid& h, const Pose& pose, std::span<Affine>
   if (static_cast<int>(out.size()) != n || pose.jointCount() != n ||
       static_cast<int>(pose.translation.size()) != n || static_cast<int>(pose.scale.size()) != n)
     return false;
-  const int* parents = h.parents.data();
+  // The same product as x3dTransform, written out so that no 4×4 temporaries are formed.
   for (int i = 0; i < n; ++i) {
-    Affine local = x3dTransform(pose.translation[i], pose.rotation[i], pose.scale[i],
-                                h.scaleOrientations[i], h.centers[i]);
-    if (h.hasOffset[i]) local = h.offsets[i] * local;
-    const int p = parents[i];
-    out[i] = p >= 0 ? out[p] * local : local;
+    Eigen::Matrix3d m = pose.rotation[i].toRotationMatrix();
+    const Vec3& s = pose.scale[i];
+    if (s.x() != 1.0 || s.y() != 1.0 || s.z() != 1.0) {
+      const Eigen::Matrix3d so = h.scaleOrientations[i].toRotationMatrix();
+      m = m * so * s.asDiagonal() * so.transpose();
+    }
+    const Vec3& c = h.centers[i];
+    Vec3 t = pose.translation[i] + c - m * c;
+    if (h.hasOffset[i]) {
+      const Affine& o = h.offsets[i];
+      t = o.linear() * t + o.translation();
+      m = o.linear() * m;
+    }
+    Affine& g = out[i];
+    const int p = h.parents[i];
+    if (p >= 0) {
+      const Affine& pg = out[p];
+      g.translation().noalias() = pg.linear() * t + pg.translation();
+      g.linear().noalias() = pg.linear() * m;
+    } else {
+      g.linear() = m;
+      g.translation() = t;
+    }
+    g.makeAffine();
   }
   return true;
 }
