@@ -26,7 +26,7 @@ constexpr std::string_view kHumanoidFields[] = {
     "scale", "scaleOrientation", "center", "skeleton", "humanoidBody", "joints", "segments",
     "sites", "viewpoints", "skin", "skinCoord", "skinNormal", "skinBindingCoords",
     "skinBindingNormals", "jointBindingPositions", "jointBindingRotations",
-    "jointBindingScales", "motions", "motionsEnabled", "bboxCenter", "bboxSize", "metadata",
+    "jointBindingScales", "children", "motions", "motionsEnabled", "bboxCenter", "bboxSize", "metadata",
     "description", "visible", "bboxDisplay"};
 
 // Fields of grouping nodes that hold children (X3D and the VRML97 spellings).
@@ -80,8 +80,24 @@ class Builder {
     // X3D `skeleton`; H-Anim 1.1 `humanoidBody`.
     std::vector<NodePtr> skeleton = readNodes(n, "skeleton");
     if (skeleton.empty()) skeleton = readNodes(n, "humanoidBody");
-    for (const NodePtr& c : skeleton) visit(c, -1, Affine::Identity(), false, -1);
+    // A root joint written without containerField='skeleton' lands in `children` (XML).
+    if (skeleton.empty()) skeleton = readNodes(n, "children");
+    std::unordered_set<const Node*> roots;
+    for (const NodePtr& c : skeleton) {
+      // JinComplete lists its root twice (DEF, then USE): harmless, so only a warning.
+      if (!roots.insert(c.get()).second) {
+        warn("skeleton-repeated", *c, label(*c) + " is listed twice in the skeleton");
+        continue;
+      }
+      visit(c, -1, Affine::Identity(), false, -1);
+    }
     collectJointList(n);
+    // HAnimSites in `viewpoints` hold the humanoid's cameras, placed relative to the humanoid.
+    for (const NodePtr& c : h_.viewpoints)
+      if (hanimKind(*c) == HAnimKind::Site && !seen_.count(c.get())) {
+        addSite(c, -1, -1, Affine::Identity());
+        h_.sites.back().viewpoint = true;
+      }
     collectListed(n, "segments", HAnimKind::Segment);
     collectListed(n, "sites", HAnimKind::Site);
     return std::move(h_);

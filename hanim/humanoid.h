@@ -66,6 +66,7 @@ struct Site {
   int segment = -1;  // the segment it sits in, if any
   Affine offset = Affine::Identity();  // plain Transforms between the joint and the site
   TransformFields local;               // the site's own transform fields
+  bool viewpoint = false;              // from the Humanoid's `viewpoints` field
   Origin origin;
 };
 
@@ -116,8 +117,9 @@ struct Humanoid {
 // VRML97 H-Anim 1.1/200x PROTO instances (Humanoid, HAnimHumanoid, whatever body the PROTO
 // has). Fields not given fall back to the PROTO interface default, then the X3D default.
 // Diagnostics: "no-humanoid" (warning), "joint-reused" (error: a joint reached twice via
-// USE), "duplicate-joint-name", "joints-field-filled", "joint-outside-skeleton",
-// "nested-humanoid" (warnings). Locations point at the node.
+// USE under two parents), and warnings "duplicate-joint-name", "joints-field-filled",
+// "joint-outside-skeleton", "joints-field-not-joint", "segment-outside-skeleton",
+// "site-outside-skeleton", "skeleton-repeated", "nested-humanoid". Locations point at the node.
 Result<std::vector<Humanoid>> buildHumanoids(const parser::Scene& scene);
 // The first humanoid (an empty one plus an error "no-humanoid" when there is none).
 Result<Humanoid> buildHumanoid(const parser::Scene& scene);

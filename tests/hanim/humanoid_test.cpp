@@ -200,6 +200,24 @@ TEST_CASE("segments and sites listed outside the skeleton are kept with no joint
   CHECK(r.diagnostics.find("segment-outside-skeleton"));
 }
 
+TEST_CASE("sites in the viewpoints field are sites relative to the humanoid") {
+  N h = N("HAnimHumanoid").kids("viewpoints", {N("HAnimSite").str("name", "front_view")});
+  auto r = buildHumanoid(test::sceneOf({h}));
+  CHECK(r.diagnostics.empty());
+  REQUIRE(r.value.sites.size() == 1);
+  CHECK(r.value.sites[0].viewpoint);
+  CHECK(r.value.sites[0].joint == -1);
+}
+
+TEST_CASE("a root listed twice in the skeleton is a warning, not a reused joint") {
+  N root = N("HAnimJoint").str("name", "humanoid_root");
+  auto r = buildHumanoid(
+      test::sceneOf({N("HAnimHumanoid").kids("skeleton", {root, root}).kids("joints", {root})}));
+  CHECK(r.ok());
+  CHECK(r.diagnostics.find("skeleton-repeated"));
+  CHECK(r.value.jointCount() == 1);
+}
+
 TEST_CASE("hanimKind reads the type name with or without the HAnim prefix") {
   CHECK(hanimKind(*N("HAnimJoint").node) == HAnimKind::Joint);
   CHECK(hanimKind(*N("Segment").node) == HAnimKind::Segment);
