@@ -1,0 +1,250 @@
+#include "parser/value_text.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+
+namespace hanim::parser {
+namespace {
+
+// XML attribute separators: white space and commas (X3D allows commas between values).
+inline bool isSeparator(char c) {
+  return c == ' ' || c == ',' || c == '\n' || c == '\t' || c == '\r';
+}
+inline bool isSpace(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r'; }
+
+// Walks the tokens of a number list without allocating.
+struct Tokens {
+  std::string_view text;
+  std::size_t pos = 0;
+
+  bool next(std::string_view& tok, std::size_t& at) {
+    while (pos < text.size() && isSeparator(text[pos])) ++pos;
+    if (pos >= text.size()) return false;
+    at = pos;
+    while (pos < text.size() && !isSeparator(text[pos])) ++pos;
+    tok = text.substr(at, pos - at);
+    return true;
+  }
+};
+
+std::string quoted(std::string_view tok) {
+  constexpr std::size_t kMax = 40;  // long junk would swamp the message
+  std::string s(tok.substr(0, kMax));
+  if (tok.size() > kMax) s += "...";
+  return "'" + s + "'";
+}
+
+void addIssue(std::vector<ValueTextIssue>* issues, Severity s, const char* code,
+              std::size_t offset, std::string message) {
+  if (issues) issues->push_back({s, code, offset, std::move(message)});
+}
+
+bool parseDouble(std::string_view tok, double& v) {
+  const char* b = tok.data();
+  const char* e = b + tok.size();
+  // from_chars rejects a leading '+', which X3D (like strtod) allows.
+  if (b != e && *b == '+' && b + 1 != e && *(b + 1) != '-' && *(b + 1) != '+') ++b;
+  auto [p, ec] = std::from_chars(b, e, v, std::chars_format::general);
+  return ec == std::errc() && p == e;
+}
+
+bool parseInteger(std::string_view tok, double& v) {
+  const char* b = tok.data();
+  const char* e = b + tok.size();
+  bool neg = false;
+  if (b != e && (*b == '+' || *b == '-')) {
+    neg = *b == '-';
+    ++b;
+  }
+  int base = 10;
+  if (e - b > 2 && b[0] == '0' && (b[1] == 'x' || b[1] == 'X')) {  // SFImage pixels: 0xFF8800
+    base = 16;
+    b += 2;
+  }
+  if (b == e || *b == '+' || *b == '-') return false;
+  std::uint64_t u = 0;
+  auto [p, ec] = std::from_chars(b, e, u, base);
+  if (ec != std::errc() || p != e) return false;
+  v = neg ? -static_cast<double>(u) : static_cast<double>(u);
+  return true;
+}
+
+std::string ordinalCount(std::size_t n, std::string_view what) {
+  return std::to_string(n) + " " + std::string(what) + (n == 1 ? "" : "s");
+}
+
+bool parseNumbers(std::string_view text, FieldType type, FieldValue& out,
+                  std::vector<ValueTextIssue>* issues) {
+  const bool isBool = isBoolType(type);
+  const bool isInt = isIntegerType(type);
+  const bool isImage = singleOf(type) == FieldType::SFImage;
+  out.numbers.reserve(text.size() / 8 + 1);
+  Tokens tokens{text};
+  std::string_view tok;
+  std::size_t at = 0;
+  bool ok = true;
+  bool warnedCase = false;
+  while (tokens.next(tok, at)) {
+    double v = 0;
+    if (isBool) {
+      if (tok == "true" || tok == "false") {
+        v = tok[0] == 't' ? 1 : 0;
+      } else if (tok == "TRUE" || tok == "FALSE") {
+        v = tok[0] == 'T' ? 1 : 0;
+        if (!warnedCase)
+          addIssue(issues, Severity::Warning, "uppercase-bool", at,
+                   quoted(tok) + " should be written in lower case in XML");
+        warnedCase = true;
+      } else {
+        addIssue(issues, Severity::Error, "bad-bool", at, quoted(tok) + " is not true or false");
+        return false;
+      }
+    } else if (isInt) {
+      if (!parseInteger(tok, v)) {
+        addIssue(issues, Severity::Error, "bad-number", at, quoted(tok) + " is not an integer");
+        return false;
+      }
+    } else if (!parseDouble(tok, v)) {
+      addIssue(issues, Severity::Error, "bad-number", at, quoted(tok) + " is not a number");
+      return false;
+    }
+    out.numbers.push_back(v);
+  }
+  const std::size_t n = out.numbers.size();
+  if (isImage) {
+    // width height components, then width*height pixels; MFImage repeats that.
+    std::size_t i = 0;
+    do {
+      if (n - i < 3) {
+        addIssue(issues, Severity::Error, "wrong-count", text.size(),
+                 "SFImage needs width, height and components");
+        return false;
+      }
+      double w = out.numbers[i], h = out.numbers[i + 1];
+      if (w < 0 || h < 0 || out.numbers[i + 2] < 0 || out.numbers[i + 2] > 4) {
+        addIssue(issues, Severity::Error, "wrong-count", 0, "bad SFImage header");
+        return false;
+      }
+      double pixels = w * h;
+      if (pixels > static_cast<double>(n - i - 3)) {
+        addIssue(issues, Severity::Error, "wrong-count", text.size(),
+                 "SFImage " + std::to_string(static_cast<long long>(w)) + "x" +
+                     std::to_string(static_cast<long long>(h)) + " needs " +
+                     ordinalCount(static_cast<std::size_t>(pixels), "pixel") + ", got " +
+                     std::to_string(n - i - 3));
+        return false;
+      }
+      i += 3 + static_cast<std::size_t>(pixels);
+      if (!isMultiple(type) && i != n) {
+        addIssue(issues, Severity::Error, "wrong-count", text.size(),
+                 "SFImage has " + std::to_string(n - i) + " numbers too many");
+        return false;
+      }
+    } while (i < n);
+    return ok;
+  }
+  const std::size_t c = static_cast<std::size_t>(componentCount(type));
+  if (!isMultiple(type) ? n != c : n % c != 0) {
+    std::string msg = isMultiple(type)
+                          ? "expected a multiple of " + std::to_string(c) + " numbers, got " +
+                                std::to_string(n)
+                          : "expected " + ordinalCount(c, isBool ? "value" : "number") +
+                                ", got " + std::to_string(n);
+    addIssue(issues, Severity::Error, "wrong-count", text.size(), std::move(msg));
+    return false;
+  }
+  return ok;
+}
+
+// MFString: "a" "b" with \" and \\ escapes, separated by white space or commas.
+bool parseMFString(std::string_view text, FieldValue& out, std::vector<ValueTextIssue>* issues) {
+  std::size_t i = 0;
+  while (i < text.size() && isSpace(text[i])) ++i;
+  if (i == text.size()) return true;  // empty list
+  if (text[i] != '"') {
+    // Forgiven authoring mistake (url='x.wrl', type='EXAMINE'): the whole text is one string.
+    std::size_t end = text.size();
+    while (end > i && isSpace(text[end - 1])) --end;
+    out.strings.emplace_back(text.substr(i, end - i));
+    addIssue(issues, Severity::Warning, "unquoted-mfstring", i,
+             "MFString value without quotes, read as the single string " +
+                 quoted(text.substr(i, end - i)));
+    return true;
+  }
+  while (i < text.size()) {
+    while (i < text.size() && isSeparator(text[i])) ++i;
+    if (i >= text.size()) break;
+    if (text[i] != '"') {
+      addIssue(issues, Severity::Error, "bad-string", i,
+               "expected a quoted string, found " + quoted(text.substr(i)));
+      return false;
+    }
+    const std::size_t open = i++;
+    std::string s;
+    std::size_t run = i;  // copy unescaped runs in one go
+    bool closed = false;
+    while (i < text.size()) {
+      char ch = text[i];
+      if (ch == '\\' && i + 1 < text.size()) {
+        s.append(text.data() + run, i - run);
+        s += text[i + 1];
+        i += 2;
+        run = i;
+      } else if (ch == '"') {
+        s.append(text.data() + run, i - run);
+        ++i;
+        closed = true;
+        break;
+      } else {
+        ++i;
+      }
+    }
+    if (!closed) {
+      s.append(text.data() + run, text.size() - run);
+      out.strings.push_back(std::move(s));
+      addIssue(issues, Severity::Error, "unterminated-string", open,
+               "unterminated string in MFString");
+      return false;
+    }
+    out.strings.push_back(std::move(s));
+  }
+  return true;
+}
+
+}  // namespace
+
+bool parseValueText(std::string_view text, FieldType type, FieldValue& out,
+                    std::vector<ValueTextIssue>* issues) {
+  out.type = type;
+  out.numbers.clear();
+  out.strings.clear();
+  out.nodes.clear();
+  out.raw.clear();
+  switch (type) {
+    case FieldType::Unknown: out.raw.assign(text); return true;
+    case FieldType::SFString: out.strings.emplace_back(text); return true;
+    case FieldType::MFString: return parseMFString(text, out, issues);
+    case FieldType::SFNode:
+    case FieldType::MFNode: {
+      std::size_t b = 0, e = text.size();
+      while (b < e && isSpace(text[b])) ++b;
+      while (e > b && isSpace(text[e - 1])) --e;
+      std::string_view t = text.substr(b, e - b);
+      if (t.empty() || t == "NULL" || t == "null") return true;
+      addIssue(issues, Severity::Error, "bad-node", b,
+               quoted(t) + " is not a node value (nodes are child elements; only NULL may be "
+                           "written as text)");
+      return false;
+    }
+    default: return parseNumbers(text, type, out, issues);
+  }
+}
+
+FieldValue valueFromText(std::string_view text, FieldType type) {
+  FieldValue v;
+  parseValueText(text, type, v, nullptr);
+  return v;
+}
+
+}  // namespace hanim::parser
