@@ -1,0 +1,106 @@
+// The X3D XML reader's working state: one walk over the libxml2 tree builds the Scene. Split
+// over read_xml.cpp (document, head, libxml2 glue), xml_nodes.cpp (node elements, fields,
+// containerField) and xml_statements.cpp (PROTOs, ProtoInstance, IS, ROUTE, IMPORT, EXPORT,
+// DEF/USE resolution).
+#pragma once
+
+#include <libxml/tree.h>
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "parser/detail/xml_source.h"
+#include "parser/node_table.h"
+#include "parser/read.h"
+#include "parser/scene.h"
+
+namespace hanim::parser::detail {
+
+inline std::string_view xmlName(const xmlNode* n) {
+  return n->name ? std::string_view(reinterpret_cast<const char*>(n->name)) : std::string_view();
+}
+inline std::string_view xmlName(const xmlAttr* a) {
+  return std::string_view(reinterpret_cast<const char*>(a->name));
+}
+
+// A DEF/USE naming scope: the scene, or one ProtoBody.
+struct Scope {
+  Body* body = nullptr;
+  const ProtoDecl* proto = nullptr;  // the PROTO whose body this is (IS targets its interface)
+  std::unordered_map<std::string, NodePtr> defs;  // latest DEF of each name so far
+  struct Forward {
+    NodePtr placeholder;  // becomes the node of the next DEF of that name
+    SourceLoc loc;        // of the first USE
+  };
+  std::unordered_map<std::string, Forward> forward;  // USE before DEF
+  std::unordered_map<std::string, bool> imported;     // IMPORT AS names
+  std::unordered_map<std::string, std::shared_ptr<ProtoDecl>> protos;
+  std::vector<Route> routes;  // copies, checked when the scope closes (DEFs may come later)
+};
+
+class XmlReader {
+ public:
+  XmlReader(std::string_view text, const std::string& name, const ReadOptions& options,
+            ReadResult& out);
+  void readDocument(xmlDoc* doc);
+
+  // --- shared helpers (read_xml.cpp) ---
+  SourceLoc locate(const xmlNode* el);  // finds the element's start tag; call in document order
+  SourceLoc attrLoc(std::string_view attr, SourceLoc elementLoc) const;
+  void skipSubtree(const xmlNode* el);  // keeps the source scan in step over ignored elements
+  void error(const char* code, SourceLoc loc, std::string msg);
+  void warning(const char* code, SourceLoc loc, std::string msg);
+  // Attribute value without copying when it is a single text node (the usual case).
+  std::string_view attrValue(const xmlAttr* a, std::string& buffer);
+  const xmlAttr* findAttr(const xmlNode* el, std::string_view name) const;
+  std::string attrString(const xmlNode* el, std::string_view name) const;
+
+  // --- node elements (xml_nodes.cpp) ---
+  // A child element where a node may stand. Returns true and sets `node` (nullptr for NULL)
+  // when it is a node; false for statements handled here (ROUTE ...) or errors.
+  bool readNodeElement(const xmlNode* el, int depth, NodePtr& node, std::string& containerField,
+                       bool& explicitContainer);
+  void readNodeContent(const xmlNode* el, Node& node, SourceLoc loc, int depth);
+  void readBuiltinFieldValue(const xmlNode* el, Node& node);
+  void readFieldAttribute(const xmlAttr* a, Node& node, SourceLoc elLoc);
+  void addChild(Node& parent, NodePtr child, std::string_view containerField, bool explicitCf,
+                SourceLoc childLoc);
+  std::string defaultContainerField(const NodePtr& child) const;
+  // Parses attribute text into a typed value, reporting problems at `loc`.
+  bool parseValue(std::string_view text, FieldType type, FieldValue& out, SourceLoc loc,
+                  std::string_view what);
+
+  // --- statements (xml_statements.cpp) ---
+  void readBody(const xmlNode* parent, Body& body, int depth);  // Scene / ProtoBody children
+  bool readStatement(const xmlNode* el, int depth);  // ROUTE/IMPORT/EXPORT/Proto*; false if not
+  void readProtoDeclare(const xmlNode* el, SourceLoc loc, int depth);
+  void readExternProtoDeclare(const xmlNode* el, SourceLoc loc, int depth);
+  void readFieldDecl(const xmlNode* el, SourceLoc loc, FieldDecl& decl, bool external,
+                     int depth);
+  NodePtr readProtoInstance(const xmlNode* el, SourceLoc loc, int depth);
+  void readFieldValue(const xmlNode* el, SourceLoc loc, Node& node, int depth);
+  void readIs(const xmlNode* el, Node& node, int depth);
+  // DEF / USE: returns the node to fill for a DEF (maybe a forward placeholder), or the used
+  // node for USE.
+  NodePtr defineNode(const std::string& def, SourceLoc loc);
+  NodePtr useNode(const std::string& use, SourceLoc loc);
+  const ProtoDecl* findProto(std::string_view name) const;
+  void closeScope();  // resolves what is left of forward USEs, checks ROUTEs
+
+  bool tooDeep(int depth, SourceLoc loc);
+
+  std::string_view text_;
+  const std::string& name_;
+  const ReadOptions& options_;
+  ReadResult& out_;
+  XmlSource source_;
+  std::vector<Scope> scopes_;
+  std::vector<const Node*> open_;  // nodes being built (a USE of one is a cycle)
+  bool forwardUseAllowed_ = false;  // X3D 4.1+: USE may come before its DEF (X_ITE, Mantis 1526)
+  bool depthReported_ = false;
+};
+
+}  // namespace hanim::parser::detail

@@ -1,0 +1,286 @@
+// readXml: libxml2 parses (no network, no DTD, no entity substitution), then one walk over the
+// tree builds the Scene. Well-formedness errors come from libxml2's structured error handler.
+#include <libxml/parser.h>
+#include <libxml/xmlerror.h>
+
+#include <charconv>
+#include <climits>
+#include <cstdlib>
+
+#include "parser/detail/xml_reader.h"
+#include "parser/read.h"
+
+namespace hanim::parser {
+namespace detail {
+namespace {
+
+struct ErrorSink {
+  Diagnostics* diags;
+  const std::string* file;
+};
+
+void onXmlError(void* data, xmlErrorPtr e) {
+  auto* ctxt = static_cast<xmlParserCtxtPtr>(data);
+  auto* sink = static_cast<ErrorSink*>(ctxt->_private);
+  if (!sink || !e) return;
+  std::string msg = e->message ? e->message : "XML error";
+  while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
+  const char* code = "xml-syntax";
+  if (msg.find("Excessive depth") != std::string::npos) {
+    code = "too-deep";
+    msg = "elements are nested too deeply (libxml2 stops at 256 levels): " + msg;
+  } else if (e->code == XML_ERR_ENTITY_LOOP || msg.find("ntity") != std::string::npos) {
+    if (e->code == XML_ERR_ENTITY_LOOP) code = "entity-loop";
+  }
+  SourceLoc loc{static_cast<std::uint32_t>(e->line > 0 ? e->line : 0),
+                static_cast<std::uint32_t>(e->int2 > 0 ? e->int2 : 0)};
+  Severity s = e->level == XML_ERR_WARNING ? Severity::Warning : Severity::Error;
+  if (s == Severity::Warning) code = "xml-warning";
+  sink->diags->add(s, code, *sink->file, loc, "XML: " + msg);
+}
+
+bool parseVersion(std::string_view v, int& major, int& minor) {
+  auto r = std::from_chars(v.data(), v.data() + v.size(), major);
+  if (r.ec != std::errc()) return false;
+  minor = 0;
+  if (r.ptr != v.data() + v.size() && *r.ptr == '.')
+    std::from_chars(r.ptr + 1, v.data() + v.size(), minor);
+  return true;
+}
+
+}  // namespace
+
+XmlReader::XmlReader(std::string_view text, const std::string& name, const ReadOptions& options,
+                     ReadResult& out)
+    : text_(text), name_(name), options_(options), out_(out), source_(text) {}
+
+void XmlReader::error(const char* code, SourceLoc loc, std::string msg) {
+  out_.diagnostics.error(code, name_, loc, std::move(msg));
+}
+void XmlReader::warning(const char* code, SourceLoc loc, std::string msg) {
+  out_.diagnostics.warning(code, name_, loc, std::move(msg));
+}
+
+SourceLoc XmlReader::locate(const xmlNode* el) {
+  std::size_t off = source_.nextStartTag(xmlName(el));
+  if (off != XmlSource::npos) return source_.locAt(off);
+  return {static_cast<std::uint32_t>(xmlGetLineNo(el) > 0 ? xmlGetLineNo(el) : 0), 0};
+}
+
+SourceLoc XmlReader::attrLoc(std::string_view attr, SourceLoc elementLoc) const {
+  std::size_t off = source_.attributeOffset(attr);
+  return off != XmlSource::npos ? source_.locAt(off) : elementLoc;
+}
+
+void XmlReader::skipSubtree(const xmlNode* el) {
+  for (const xmlNode* c = el->children; c; c = c->next)
+    if (c->type == XML_ELEMENT_NODE) {
+      locate(c);
+      skipSubtree(c);
+    }
+}
+
+std::string_view XmlReader::attrValue(const xmlAttr* a, std::string& buffer) {
+  const xmlNode* c = a->children;
+  if (!c) return {};
+  if (!c->next && c->type == XML_TEXT_NODE && c->content)
+    return reinterpret_cast<const char*>(c->content);
+  // Entity references stay unexpanded: they are written back as "&name;".
+  buffer.clear();
+  for (; c; c = c->next) {
+    if (c->type == XML_TEXT_NODE && c->content) {
+      buffer += reinterpret_cast<const char*>(c->content);
+    } else if (c->type == XML_ENTITY_REF_NODE) {
+      buffer += '&';
+      buffer += xmlName(c);
+      buffer += ';';
+    }
+  }
+  return buffer;
+}
+
+const xmlAttr* XmlReader::findAttr(const xmlNode* el, std::string_view n) const {
+  for (const xmlAttr* a = el->properties; a; a = a->next)
+    if (xmlName(a) == n) return a;
+  return nullptr;
+}
+
+std::string XmlReader::attrString(const xmlNode* el, std::string_view n) const {
+  const xmlAttr* a = findAttr(el, n);
+  if (!a) return {};
+  std::string buf;
+  std::string_view v = const_cast<XmlReader*>(this)->attrValue(a, buf);
+  return std::string(v);
+}
+
+bool XmlReader::tooDeep(int depth, SourceLoc loc) {
+  if (depth <= options_.limits.maxNestingDepth) return false;
+  if (!depthReported_)
+    error("too-deep", loc,
+          "elements nested deeper than " + std::to_string(options_.limits.maxNestingDepth) +
+              " levels (ReadLimits::maxNestingDepth)");
+  depthReported_ = true;
+  return true;
+}
+
+void XmlReader::readDocument(xmlDoc* doc) {
+  Scene& scene = out_.scene;
+  scene.encoding = Encoding::Xml;
+  scene.sourcePath = name_;
+  const xmlNode* root = xmlDocGetRootElement(doc);
+  if (!root) {
+    error("not-x3d", {1, 1}, "the document has no root element");
+    return;
+  }
+  SourceLoc rootLoc = locate(root);
+  if (xmlName(root) != "X3D") {
+    error("not-x3d", rootLoc,
+          "the root element is <" + std::string(xmlName(root)) + ">, not <X3D>");
+    skipSubtree(root);
+    return;
+  }
+  scene.profile = attrString(root, "profile");
+  scene.version = attrString(root, "version");
+  // Strict but useful: a missing profile is an error (the schema requires it and every valid
+  // corpus file has one); a missing version only a warning (many valid files omit it), and
+  // the reader then assumes 4.0.
+  if (!findAttr(root, "profile"))
+    error("missing-profile", rootLoc, "<X3D> has no 'profile' attribute (required)");
+  if (!findAttr(root, "version") || scene.version.empty())
+    warning("missing-version", rootLoc,
+            "<X3D> has no 'version' attribute (required); assuming 4.0");
+  int major = 4, minor = 0;
+  if (!scene.version.empty() && !parseVersion(scene.version, major, minor))
+    warning("bad-version", attrLoc("version", rootLoc),
+            "unrecognised X3D version '" + scene.version + "'");
+  forwardUseAllowed_ = major > 4 || (major == 4 && minor >= 1);
+
+  scopes_.emplace_back();
+  scopes_.back().body = &scene.body;
+  bool sawScene = false, reportedMissing = false;
+  for (const xmlNode* c = root->children; c; c = c->next) {
+    if (c->type != XML_ELEMENT_NODE) continue;
+    std::string_view n = xmlName(c);
+    if (n == "head") {
+      SourceLoc hl = locate(c);
+      if (sawScene) warning("misplaced-head", hl, "<head> after <Scene>");
+      for (const xmlNode* h = c->children; h; h = h->next) {
+        if (h->type != XML_ELEMENT_NODE) continue;
+        SourceLoc l = locate(h);
+        std::string_view hn = xmlName(h);
+        if (hn == "component") {
+          Component comp{attrString(h, "name"), 1, l};
+          std::string level = attrString(h, "level");
+          if (!level.empty()) {
+            auto r = std::from_chars(level.data(), level.data() + level.size(), comp.level);
+            if (r.ec != std::errc() || r.ptr != level.data() + level.size())
+              error("bad-number", attrLoc("level", l), "component level '" + level +
+                                                           "' is not an integer");
+          }
+          scene.components.push_back(std::move(comp));
+        } else if (hn == "unit") {
+          Unit u{attrString(h, "category"), attrString(h, "name"), 1.0, l};
+          std::string f = attrString(h, "conversionFactor");
+          FieldValue v;
+          if (parseValue(f, FieldType::SFDouble, v, attrLoc("conversionFactor", l),
+                         "unit 'conversionFactor'"))
+            u.conversionFactor = v.numbers[0];
+          scene.units.push_back(std::move(u));
+        } else if (hn == "meta") {
+          Meta m;
+          m.loc = l;
+          std::string buf;
+          for (const xmlAttr* a = h->properties; a; a = a->next) {
+            std::string_view an = xmlName(a), av = attrValue(a, buf);
+            if (an == "name") m.name = av;
+            else if (an == "content") m.content = av;
+            else m.extra.emplace_back(std::string(an), std::string(av));
+          }
+          scene.metas.push_back(std::move(m));
+        } else {
+          warning("unknown-element", l, "unexpected <" + std::string(hn) + "> in <head>");
+          skipSubtree(h);
+        }
+      }
+    } else if (n == "Scene") {
+      locate(c);
+      if (sawScene) error("duplicate-scene", source_.locAt(0), "a second <Scene>");
+      sawScene = true;
+      readBody(c, scene.body, 2);
+    } else {
+      // Nodes straight under <X3D>: an error, but read them so nothing is lost.
+      if (!reportedMissing) {
+        SourceLoc l = source_.locAt(0);
+        XmlSource probe = source_;  // peek at the location without moving the scan
+        std::size_t off = probe.nextStartTag(n);
+        if (off != XmlSource::npos) l = probe.locAt(off);
+        error("missing-scene", l,
+              "<" + std::string(n) + "> directly under <X3D>: expected <head> or <Scene>");
+        reportedMissing = true;
+      }
+      if (!readStatement(c, 2)) {
+        NodePtr node;
+        std::string cf;
+        bool explicitCf = false;
+        if (readNodeElement(c, 2, node, cf, explicitCf) && node)
+          scene.body.statements.emplace_back(node);
+      }
+    }
+  }
+  if (!sawScene && !reportedMissing) error("missing-scene", rootLoc, "<X3D> has no <Scene>");
+  closeScope();
+}
+
+}  // namespace detail
+
+ReadResult readXml(std::string_view text, const std::string& name, const ReadOptions& options) {
+  ReadResult result;
+  result.scene.encoding = Encoding::Xml;
+  result.scene.sourcePath = name;
+  if (text.size() > options.limits.maxFileBytes || text.size() > static_cast<std::size_t>(INT_MAX)) {
+    result.diagnostics.error("file-too-large", name, {1, 1},
+                             "file is " + std::to_string(text.size()) +
+                                 " bytes, over the limit of " +
+                                 std::to_string(options.limits.maxFileBytes));
+    return result;
+  }
+  std::size_t first = 0;
+  if (text.starts_with("\xEF\xBB\xBF")) first = 3;
+  while (first < text.size() && (text[first] == ' ' || text[first] == '\t' ||
+                                 text[first] == '\n' || text[first] == '\r'))
+    ++first;
+  if (first >= text.size() || text[first] != '<') {
+    std::string what = first >= text.size() ? std::string("end of file")
+                                             : "'" + std::string(1, text[first]) + "'";
+    result.diagnostics.error("not-xml", name, {1, 1}, "not XML: " + what + " where '<' expected");
+    return result;
+  }
+
+  xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
+  if (!ctxt) {
+    result.diagnostics.error("xml-syntax", name, {}, "cannot create an XML parser");
+    return result;
+  }
+  detail::ErrorSink sink{&result.diagnostics, &name};
+  ctxt->_private = &sink;
+  ctxt->sax->serror = detail::onXmlError;
+  ctxt->sax->error = nullptr;
+  ctxt->sax->warning = nullptr;
+  // No NOENT (entities are not substituted), no DTDLOAD/DTDATTR (the DOCTYPE's DTD is never
+  // fetched), NONET as a second lock, no HUGE (keeps libxml2's depth and amplification limits).
+  const int flags = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_NOBLANKS |
+                    XML_PARSE_COMPACT | XML_PARSE_NOERROR | XML_PARSE_NOWARNING;
+  xmlDocPtr doc = xmlCtxtReadMemory(ctxt, text.data(), static_cast<int>(text.size()), nullptr,
+                                    nullptr, flags);
+  if (doc) {
+    detail::XmlReader reader(text, name, options, result);
+    reader.readDocument(doc);
+    xmlFreeDoc(doc);
+  } else if (!result.diagnostics.hasErrors()) {
+    result.diagnostics.error("xml-syntax", name, {1, 1}, "XML: the document is not well-formed");
+  }
+  xmlFreeParserCtxt(ctxt);
+  return result;
+}
+
+}  // namespace hanim::parser

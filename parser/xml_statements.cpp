@@ -1,0 +1,445 @@
+// Statements of the X3D XML encoding: bodies, ProtoDeclare / ExternProtoDeclare /
+// ProtoInstance / fieldValue / IS, ROUTE (hoisted to the enclosing body), IMPORT, EXPORT, and
+// DEF/USE resolution per scope.
+#include <algorithm>
+
+#include "parser/detail/xml_reader.h"
+#include "parser/value_text.h"
+
+namespace hanim::parser::detail {
+
+void XmlReader::readBody(const xmlNode* parent, Body& body, int depth) {
+  for (const xmlNode* c = parent->children; c; c = c->next) {
+    if (c->type != XML_ELEMENT_NODE) {
+      if ((c->type == XML_TEXT_NODE || c->type == XML_CDATA_SECTION_NODE) && c->content) {
+        for (const xmlChar* p = c->content; *p; ++p)
+          if (*p != ' ' && *p != '\n' && *p != '\t' && *p != '\r') {
+            warning("stray-text", {static_cast<std::uint32_t>(xmlGetLineNo(c)), 0},
+                    "text content is ignored");
+            break;
+          }
+      }
+      continue;
+    }
+    if (readStatement(c, depth)) continue;
+    // The slot is taken before the node's content is read, so ROUTEs nested in it follow it.
+    std::size_t slot = body.statements.size();
+    body.statements.emplace_back(NodePtr{});
+    NodePtr node;
+    std::string cf;
+    bool explicitCf = false;
+    if (readNodeElement(c, depth, node, cf, explicitCf))
+      body.statements[slot] = std::move(node);
+    else
+      body.statements.erase(body.statements.begin() + static_cast<std::ptrdiff_t>(slot));
+  }
+}
+
+bool XmlReader::readStatement(const xmlNode* el, int depth) {
+  std::string_view n = xmlName(el);
+  Scope& scope = scopes_.back();
+  if (n == "ROUTE") {
+    Route r{attrString(el, "fromNode"), attrString(el, "fromField"), attrString(el, "toNode"),
+            attrString(el, "toField"), locate(el)};
+    for (const char* a : {"fromNode", "fromField", "toNode", "toField"})
+      if (!findAttr(el, a))
+        error("missing-attribute", r.loc, std::string("ROUTE has no '") + a + "' attribute");
+    skipSubtree(el);
+    scope.routes.push_back(r);
+    scope.body->statements.emplace_back(std::move(r));
+    return true;
+  }
+  if (n == "IMPORT") {
+    Import im{attrString(el, "inlineDEF"), attrString(el, "importedDEF"), attrString(el, "AS"),
+              locate(el)};
+    if (im.exportedName.empty()) im.exportedName = attrString(el, "exportedDEF");  // X3D 3.0
+    scope.imported[im.as.empty() ? im.exportedName : im.as] = true;
+    skipSubtree(el);
+    scope.body->statements.emplace_back(std::move(im));
+    return true;
+  }
+  if (n == "EXPORT") {
+    Export ex{attrString(el, "localDEF"), attrString(el, "AS"), locate(el)};
+    if (scope.proto) error("export-in-proto", ex.loc, "EXPORT is not allowed in a ProtoBody");
+    skipSubtree(el);
+    scope.body->statements.emplace_back(std::move(ex));
+    return true;
+  }
+  if (n == "ProtoDeclare" || n == "ExternProtoDeclare") {
+    SourceLoc loc = locate(el);
+    if (tooDeep(depth, loc)) {
+      skipSubtree(el);
+      return true;
+    }
+    if (n == "ProtoDeclare")
+      readProtoDeclare(el, loc, depth);
+    else
+      readExternProtoDeclare(el, loc, depth);
+    return true;
+  }
+  return false;
+}
+
+void XmlReader::readFieldDecl(const xmlNode* el, SourceLoc loc, FieldDecl& d, bool external,
+                              int depth) {
+  d.loc = loc;
+  d.name = attrString(el, "name");
+  d.appinfo = attrString(el, "appinfo");
+  d.documentation = attrString(el, "documentation");
+  if (d.name.empty()) error("missing-attribute", loc, "<field> has no 'name'");
+  std::string typeName = attrString(el, "type");
+  if (auto t = fieldTypeFromName(typeName)) {
+    d.type = *t;
+  } else {
+    d.type = FieldType::Unknown;  // kept as written (X_ITE's SFQuaternion, typos)
+    warning("unknown-field-type", attrLoc("type", loc),
+            "unknown field type '" + typeName + "' for field '" + d.name + "'");
+  }
+  const xmlAttr* acc = findAttr(el, "accessType");
+  if (!acc) {
+    warning("missing-attribute", loc,
+            "<field> '" + d.name + "' has no 'accessType'; assuming initializeOnly");
+  } else if (auto a = accessTypeFromName(attrString(el, "accessType"))) {
+    d.access = *a;
+  } else {
+    error("bad-access-type", attrLoc("accessType", loc),
+          "unknown accessType '" + attrString(el, "accessType") + "'");
+  }
+  const bool mayHaveValue =
+      d.access == AccessType::InitializeOnly || d.access == AccessType::InputOutput;
+  if (const xmlAttr* v = findAttr(el, "value")) {
+    std::string buf;
+    std::string_view text = attrValue(v, buf);
+    SourceLoc vl = attrLoc("value", loc);
+    if (external)
+      warning("value-ignored", vl, "ExternProtoDeclare fields take no value");
+    else if (!mayHaveValue)
+      warning("value-ignored", vl,
+              std::string(accessTypeName(d.access)) + " field '" + d.name + "' takes no value");
+    parseValue(text, d.type, d.value, vl, "field '" + d.name + "'");
+    d.hasValue = true;
+  } else {
+    d.value.type = d.type;
+    d.hasValue = isNodeType(d.type) && mayHaveValue && !external;
+  }
+  for (const xmlNode* c = el->children; c; c = c->next) {
+    if (c->type != XML_ELEMENT_NODE) continue;
+    if (readStatement(c, depth + 1)) continue;
+    NodePtr child;
+    std::string cf;
+    bool explicitCf = false;
+    if (!readNodeElement(c, depth + 1, child, cf, explicitCf)) continue;
+    if (!isNodeType(d.type)) {
+      error("unexpected-element", child ? child->loc : loc,
+            "field '" + d.name + "' of type " + typeName + " cannot hold a node");
+      continue;
+    }
+    if (d.type == FieldType::SFNode && !d.value.nodes.empty()) {
+      error("sfnode-twice", child ? child->loc : loc,
+            "SFNode field '" + d.name + "' already has a node");
+      continue;
+    }
+    d.value.nodes.push_back(std::move(child));
+    d.hasValue = true;
+  }
+}
+
+void XmlReader::readProtoDeclare(const xmlNode* el, SourceLoc loc, int depth) {
+  auto p = std::make_shared<ProtoDecl>();
+  p->name = attrString(el, "name");
+  p->appinfo = attrString(el, "appinfo");
+  p->documentation = attrString(el, "documentation");
+  p->loc = loc;
+  if (p->name.empty()) error("missing-attribute", loc, "<ProtoDeclare> has no 'name'");
+  for (const xmlNode* c = el->children; c; c = c->next) {
+    if (c->type != XML_ELEMENT_NODE) continue;
+    std::string_view cn = xmlName(c);
+    SourceLoc cl = locate(c);
+    if (cn == "ProtoInterface") {
+      for (const xmlNode* f = c->children; f; f = f->next) {
+        if (f->type != XML_ELEMENT_NODE) continue;
+        SourceLoc fl = locate(f);
+        if (xmlName(f) != "field") {
+          error("unexpected-element", fl,
+                "<" + std::string(xmlName(f)) + "> in <ProtoInterface>; expected <field>");
+          skipSubtree(f);
+          continue;
+        }
+        FieldDecl d;
+        readFieldDecl(f, fl, d, false, depth + 2);
+        p->interface.push_back(std::move(d));
+      }
+    } else if (cn == "ProtoBody") {
+      scopes_.emplace_back();
+      scopes_.back().body = &p->body;
+      scopes_.back().proto = p.get();
+      readBody(c, p->body, depth + 1);
+      closeScope();
+      scopes_.pop_back();
+    } else {
+      error("unexpected-element", cl, "<" + std::string(cn) + "> in <ProtoDeclare>");
+      skipSubtree(c);
+    }
+  }
+  scopes_.back().protos[p->name] = p;  // a later declaration of the name wins (X_ITE)
+  scopes_.back().body->statements.emplace_back(std::move(p));
+}
+
+void XmlReader::readExternProtoDeclare(const xmlNode* el, SourceLoc loc, int depth) {
+  auto p = std::make_shared<ProtoDecl>();
+  p->external = true;
+  p->name = attrString(el, "name");
+  p->appinfo = attrString(el, "appinfo");
+  p->documentation = attrString(el, "documentation");
+  p->loc = loc;
+  if (p->name.empty()) error("missing-attribute", loc, "<ExternProtoDeclare> has no 'name'");
+  if (const xmlAttr* u = findAttr(el, "url")) {
+    std::string buf;
+    FieldValue v;
+    parseValue(attrValue(u, buf), FieldType::MFString, v, attrLoc("url", loc),
+               "ExternProtoDeclare 'url'");
+    p->urls = std::move(v.strings);
+  }
+  for (const xmlNode* c = el->children; c; c = c->next) {
+    if (c->type != XML_ELEMENT_NODE) continue;
+    SourceLoc fl = locate(c);
+    if (xmlName(c) != "field") {
+      error("unexpected-element", fl,
+            "<" + std::string(xmlName(c)) + "> in <ExternProtoDeclare>; expected <field>");
+      skipSubtree(c);
+      continue;
+    }
+    FieldDecl d;
+    readFieldDecl(c, fl, d, true, depth + 1);
+    p->interface.push_back(std::move(d));
+  }
+  scopes_.back().protos[p->name] = p;
+  scopes_.back().body->statements.emplace_back(std::move(p));
+}
+
+const ProtoDecl* XmlReader::findProto(std::string_view name) const {
+  std::string key(name);
+  for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
+    auto f = it->protos.find(key);
+    if (f != it->protos.end()) return f->second.get();
+  }
+  return nullptr;
+}
+
+NodePtr XmlReader::readProtoInstance(const xmlNode* el, SourceLoc loc, int depth) {
+  std::string name = attrString(el, "name");
+  if (findAttr(el, "USE")) {
+    NodePtr n = useNode(attrString(el, "USE"), attrLoc("USE", loc));
+    skipSubtree(el);
+    return n;
+  }
+  const ProtoDecl* proto = findProto(name);
+  std::string def = attrString(el, "DEF");
+  NodePtr node = def.empty() ? std::make_shared<Node>() : defineNode(def, attrLoc("DEF", loc));
+  node->type = name;
+  node->def = std::move(def);
+  node->loc = loc;
+  node->proto = proto;
+  if (findAttr(el, "containerField")) node->containerField = attrString(el, "containerField");
+  if (!proto) {
+    node->unknownType = true;
+    error("unknown-proto", findAttr(el, "name") ? attrLoc("name", loc) : loc,
+          name.empty() ? std::string("<ProtoInstance> has no 'name'")
+                       : "ProtoInstance of undeclared prototype '" + name + "'");
+  }
+  for (const xmlAttr* a = el->properties; a; a = a->next) {
+    std::string_view an = xmlName(a);
+    if (an == "name" || an == "DEF" || an == "containerField") continue;
+    if (an != "class" && an != "id" && an != "style")
+      warning("unknown-attribute", attrLoc(an, loc),
+              "attribute '" + std::string(an) + "' of <ProtoInstance> is kept but not a field");
+    std::string buf;
+    Field f{std::string(an), {}, attrLoc(an, loc)};
+    f.value.raw.assign(attrValue(a, buf));
+    node->fields.push_back(std::move(f));
+  }
+  open_.push_back(node.get());
+  for (const xmlNode* c = el->children; c; c = c->next) {
+    if (c->type != XML_ELEMENT_NODE) continue;
+    std::string_view cn = xmlName(c);
+    if (cn == "fieldValue") {
+      SourceLoc fl = locate(c);
+      if (!tooDeep(depth + 1, fl))
+        readFieldValue(c, fl, *node, depth + 1);
+      else
+        skipSubtree(c);
+    } else if (cn == "IS") {
+      readIs(c, *node, depth + 1);
+    } else if (!readStatement(c, depth + 1)) {
+      NodePtr child;
+      std::string cf;
+      bool explicitCf = false;
+      if (!readNodeElement(c, depth + 1, child, cf, explicitCf)) continue;
+      if (!explicitCf) cf = defaultContainerField(child);
+      addChild(*node, std::move(child), cf, explicitCf, {});
+    }
+  }
+  open_.pop_back();
+  return node;
+}
+
+void XmlReader::readFieldValue(const xmlNode* el, SourceLoc loc, Node& node, int depth) {
+  Field f;
+  f.loc = loc;
+  f.name = attrString(el, "name");
+  const FieldDecl* fd = node.proto ? node.proto->findField(f.name) : nullptr;
+  if (node.proto && !fd)
+    error("unknown-field", findAttr(el, "name") ? attrLoc("name", loc) : loc,
+          "prototype '" + node.type + "' has no field '" + f.name + "'");
+  if (fd && (fd->access == AccessType::InputOnly || fd->access == AccessType::OutputOnly))
+    error("not-initializable", loc,
+          "cannot give a value to " + std::string(accessTypeName(fd->access)) + " field '" +
+              f.name + "' of prototype '" + node.type + "'");
+  FieldType type = fd ? fd->type : FieldType::Unknown;
+  if (const xmlAttr* v = findAttr(el, "value")) {
+    std::string buf;
+    parseValue(attrValue(v, buf), type, f.value, attrLoc("value", loc),
+               "fieldValue '" + f.name + "'");
+  } else {
+    f.value.type = type;
+  }
+  for (const xmlNode* c = el->children; c; c = c->next) {
+    if (c->type != XML_ELEMENT_NODE) continue;
+    if (readStatement(c, depth + 1)) continue;
+    NodePtr child;
+    std::string cf;
+    bool explicitCf = false;
+    if (!readNodeElement(c, depth + 1, child, cf, explicitCf)) continue;
+    if (f.value.type == FieldType::Unknown && f.value.raw.empty()) f.value.type = FieldType::MFNode;
+    if (!isNodeType(f.value.type)) {
+      error("unexpected-element", child ? child->loc : loc,
+            "fieldValue '" + f.name + "' is not a node field");
+      continue;
+    }
+    if (f.value.type == FieldType::SFNode && !f.value.nodes.empty()) {
+      error("sfnode-twice", child ? child->loc : loc,
+            "SFNode fieldValue '" + f.name + "' already has a node");
+      continue;
+    }
+    f.value.nodes.push_back(std::move(child));
+  }
+  node.fields.push_back(std::move(f));
+}
+
+void XmlReader::readIs(const xmlNode* el, Node& node, int depth) {
+  SourceLoc loc = locate(el);
+  const ProtoDecl* proto = scopes_.back().proto;
+  if (!proto) error("is-outside-proto", loc, "<IS> outside a ProtoBody");
+  if (tooDeep(depth, loc)) return skipSubtree(el);
+  for (const xmlNode* c = el->children; c; c = c->next) {
+    if (c->type != XML_ELEMENT_NODE) continue;
+    SourceLoc cl = locate(c);
+    if (xmlName(c) != "connect") {
+      error("unexpected-element", cl,
+            "<" + std::string(xmlName(c)) + "> in <IS>; expected <connect>");
+      skipSubtree(c);
+      continue;
+    }
+    IsConnection is{attrString(c, "nodeField"), attrString(c, "protoField"), cl};
+    if (proto && !proto->findField(is.protoField))
+      error("unknown-field", attrLoc("protoField", cl),
+            "prototype '" + proto->name + "' has no field '" + is.protoField + "'");
+    if (node.info && !node.unknownType && !node.info->findField(is.nodeField) &&
+        !std::any_of(node.userFields.begin(), node.userFields.end(),
+                     [&](const FieldDecl& d) { return d.name == is.nodeField; }) &&
+        !(node.type == "Script" || node.type == "ComposedShader" ||
+          node.type == "ShaderProgram" || node.type == "PackagedShader"))
+      error("unknown-field", attrLoc("nodeField", cl),
+            node.type + " has no field '" + is.nodeField + "'");
+    if (node.proto && !node.proto->findField(is.nodeField))
+      error("unknown-field", attrLoc("nodeField", cl),
+            "prototype '" + node.type + "' has no field '" + is.nodeField + "'");
+    node.is.push_back(std::move(is));
+  }
+}
+
+NodePtr XmlReader::defineNode(const std::string& def, SourceLoc loc) {
+  Scope& s = scopes_.back();
+  NodePtr n;
+  auto fw = s.forward.find(def);
+  if (fw != s.forward.end()) {
+    n = std::move(fw->second.placeholder);  // earlier USEs already point at this node
+    if (!forwardUseAllowed_)
+      warning("use-before-def", fw->second.loc,
+              "USE '" + def + "' before its DEF at " + std::to_string(loc.line) + ":" +
+                  std::to_string(loc.column) + " (allowed only from X3D 4.1)");
+    s.forward.erase(fw);
+  } else {
+    n = std::make_shared<Node>();
+  }
+  auto [it, inserted] = s.defs.try_emplace(def, n);
+  if (!inserted) {
+    warning("duplicate-def", loc,
+            "DEF '" + def + "' is defined again; later USEs refer to this definition");
+    it->second = n;
+  }
+  return n;
+}
+
+NodePtr XmlReader::useNode(const std::string& use, SourceLoc loc) {
+  Scope& s = scopes_.back();
+  auto it = s.defs.find(use);
+  if (it != s.defs.end()) {
+    if (std::find(open_.begin(), open_.end(), it->second.get()) != open_.end()) {
+      error("use-cycle", loc, "USE '" + use + "' inside the node it names");
+      return nullptr;
+    }
+    return it->second;
+  }
+  // Not (yet) defined: a placeholder that the next DEF of the name fills in, or that stays
+  // a reference to an IMPORTed node (empty type, def = the name), or is an error at the end.
+  auto fw = s.forward.find(use);
+  if (fw != s.forward.end()) return fw->second.placeholder;
+  auto n = std::make_shared<Node>();
+  n->def = use;
+  n->loc = loc;
+  s.forward.emplace(use, Scope::Forward{n, loc});
+  return n;
+}
+
+void XmlReader::closeScope() {
+  Scope& s = scopes_.back();
+  std::vector<std::pair<SourceLoc, std::string>> undefined;
+  for (auto& [name, fw] : s.forward)
+    if (!s.imported.count(name)) undefined.emplace_back(fw.loc, name);
+  std::sort(undefined.begin(), undefined.end(), [](const auto& a, const auto& b) {
+    return a.first.line != b.first.line ? a.first.line < b.first.line
+                                        : a.first.column < b.first.column;
+  });
+  for (const auto& [loc, name] : undefined)
+    error("undefined-use", loc, "USE of undefined name '" + name + "'");
+  auto checkEnd = [&](const std::string& node, const std::string& field, SourceLoc loc,
+                      const char* side) {
+    auto it = s.defs.find(node);
+    if (it == s.defs.end()) {
+      // A warning: the scene itself is complete, only this ROUTE cannot connect.
+      if (!s.imported.count(node))
+        warning("route-unknown-node", loc,
+              std::string("ROUTE ") + side + " node '" + node + "' is not defined");
+      return;
+    }
+    const Node& n = *it->second;
+    bool known = true;
+    if (n.info && !n.unknownType)
+      known = n.info->findField(field) != nullptr ||
+              std::any_of(n.userFields.begin(), n.userFields.end(),
+                          [&](const FieldDecl& d) { return d.name == field; });
+    else if (n.proto)
+      known = n.proto->findField(field) != nullptr;
+    if (!known)
+      error("route-unknown-field", loc,
+            std::string("ROUTE ") + side + " field '" + field + "' is not a field of " + n.type +
+                " '" + node + "'");
+  };
+  for (const Route& r : s.routes) {
+    checkEnd(r.fromNode, r.fromField, r.loc, "from");
+    checkEnd(r.toNode, r.toField, r.loc, "to");
+  }
+}
+
+}  // namespace hanim::parser::detail
