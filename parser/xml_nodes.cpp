@@ -294,6 +294,8 @@ void XmlReader::addChild(Node& parent, NodePtr child, std::string_view cf, bool 
   SourceLoc loc = child ? child->loc : SourceLoc{};
   std::string fieldName(cf);
   FieldType type = FieldType::MFNode;
+  // Unknown parents: nothing says where a child goes, so 'children' unless written.
+  if ((parent.unknownType || !parent.info) && !parent.proto && !explicitCf) fieldName = "children";
   if (parent.proto) {
     const FieldDecl* fd = parent.proto->findField(cf);
     if (fd && isNodeType(fd->type)) {
