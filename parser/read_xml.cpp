@@ -268,7 +268,8 @@ ReadResult readXml(std::string_view text, const std::string& name, const ReadOpt
   ctxt->sax->warning = nullptr;
   // No NOENT (entities are not substituted), no DTDLOAD/DTDATTR (the DOCTYPE's DTD is never
   // fetched), NONET as a second lock, no HUGE (keeps libxml2's depth and amplification limits).
-  const int flags = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_NOBLANKS |
+  // No NOBLANKS: the blank text between two CDATA sections keeps them apart (two url entries).
+  const int flags = XML_PARSE_NONET | XML_PARSE_BIG_LINES |
                     XML_PARSE_COMPACT | XML_PARSE_NOERROR | XML_PARSE_NOWARNING;
   xmlDocPtr doc = xmlCtxtReadMemory(ctxt, text.data(), static_cast<int>(text.size()), nullptr,
                                     nullptr, flags);
