@@ -174,8 +174,8 @@ void XmlReader::readDocument(xmlDoc* doc) {
           if (!level.empty()) {
             auto r = std::from_chars(level.data(), level.data() + level.size(), comp.level);
             if (r.ec != std::errc() || r.ptr != level.data() + level.size())
-              error("bad-number", attrLoc("level", l), "component level '" + level +
-                                                           "' is not an integer");
+              error("bad-number", attrLoc("level", l),
+                    "component level '" + level + "' is not an integer");
           }
           scene.components.push_back(std::move(comp));
         } else if (hn == "unit") {
@@ -192,9 +192,12 @@ void XmlReader::readDocument(xmlDoc* doc) {
           std::string buf;
           for (const xmlAttr* a = h->properties; a; a = a->next) {
             std::string_view an = xmlName(a), av = attrValue(a, buf);
-            if (an == "name") m.name = av;
-            else if (an == "content") m.content = av;
-            else m.extra.emplace_back(std::string(an), std::string(av));
+            if (an == "name")
+              m.name = av;
+            else if (an == "content")
+              m.content = av;
+            else
+              m.extra.emplace_back(std::string(an), std::string(av));
           }
           scene.metas.push_back(std::move(m));
         } else {
@@ -237,7 +240,8 @@ ReadResult readXml(std::string_view text, const std::string& name, const ReadOpt
   ReadResult result;
   result.scene.encoding = Encoding::Xml;
   result.scene.sourcePath = name;
-  if (text.size() > options.limits.maxFileBytes || text.size() > static_cast<std::size_t>(INT_MAX)) {
+  if (text.size() > options.limits.maxFileBytes ||
+      text.size() > static_cast<std::size_t>(INT_MAX)) {
     result.diagnostics.error("file-too-large", name, {1, 1},
                              "file is " + std::to_string(text.size()) +
                                  " bytes, over the limit of " +
@@ -246,12 +250,12 @@ ReadResult readXml(std::string_view text, const std::string& name, const ReadOpt
   }
   std::size_t first = 0;
   if (text.starts_with("\xEF\xBB\xBF")) first = 3;
-  while (first < text.size() && (text[first] == ' ' || text[first] == '\t' ||
-                                 text[first] == '\n' || text[first] == '\r'))
+  while (first < text.size() &&
+         (text[first] == ' ' || text[first] == '\t' || text[first] == '\n' || text[first] == '\r'))
     ++first;
   if (first >= text.size() || text[first] != '<') {
-    std::string what = first >= text.size() ? std::string("end of file")
-                                             : "'" + std::string(1, text[first]) + "'";
+    std::string what =
+        first >= text.size() ? std::string("end of file") : "'" + std::string(1, text[first]) + "'";
     result.diagnostics.error("not-xml", name, {1, 1}, "not XML: " + what + " where '<' expected");
     return result;
   }
@@ -269,10 +273,10 @@ ReadResult readXml(std::string_view text, const std::string& name, const ReadOpt
   // No NOENT (entities are not substituted), no DTDLOAD/DTDATTR (the DOCTYPE's DTD is never
   // fetched), NONET as a second lock, no HUGE (keeps libxml2's depth and amplification limits).
   // No NOBLANKS: the blank text between two CDATA sections keeps them apart (two url entries).
-  const int flags = XML_PARSE_NONET | XML_PARSE_BIG_LINES |
-                    XML_PARSE_COMPACT | XML_PARSE_NOERROR | XML_PARSE_NOWARNING;
-  xmlDocPtr doc = xmlCtxtReadMemory(ctxt, text.data(), static_cast<int>(text.size()), nullptr,
-                                    nullptr, flags);
+  const int flags = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_COMPACT | XML_PARSE_NOERROR |
+                    XML_PARSE_NOWARNING;
+  xmlDocPtr doc =
+      xmlCtxtReadMemory(ctxt, text.data(), static_cast<int>(text.size()), nullptr, nullptr, flags);
   if (doc) {
     detail::XmlReader reader(text, name, options, result);
     reader.readDocument(doc);

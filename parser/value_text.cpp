@@ -35,8 +35,8 @@ std::string quoted(std::string_view tok) {
   return "'" + s + "'";
 }
 
-void addIssue(std::vector<ValueTextIssue>* issues, Severity s, const char* code,
-              std::size_t offset, std::string message) {
+void addIssue(std::vector<ValueTextIssue>* issues, Severity s, const char* code, std::size_t offset,
+              std::string message) {
   if (issues) issues->push_back({s, code, offset, std::move(message)});
 }
 
@@ -79,7 +79,9 @@ bool parseNumbers(std::string_view text, FieldType type, FieldValue& out,
   const bool isBool = isBoolType(type);
   const bool isInt = isIntegerType(type);
   const bool isImage = singleOf(type) == FieldType::SFImage;
-  out.numbers.reserve(text.size() / 8 + 1);
+  // SF values know their size; for lists a typical "0.1234 " token is about 6 bytes.
+  out.numbers.reserve(!isMultiple(type) && !isImage ? static_cast<std::size_t>(componentCount(type))
+                                                    : text.size() / 6 + 4);
   Tokens tokens{text};
   std::string_view tok;
   std::size_t at = 0;
@@ -146,11 +148,11 @@ bool parseNumbers(std::string_view text, FieldType type, FieldValue& out,
   }
   const std::size_t c = static_cast<std::size_t>(componentCount(type));
   if (!isMultiple(type) ? n != c : n % c != 0) {
-    std::string msg = isMultiple(type)
-                          ? "expected a multiple of " + std::to_string(c) + " numbers, got " +
-                                std::to_string(n)
-                          : "expected " + ordinalCount(c, isBool ? "value" : "number") +
-                                ", got " + std::to_string(n);
+    std::string msg =
+        isMultiple(type)
+            ? "expected a multiple of " + std::to_string(c) + " numbers, got " + std::to_string(n)
+            : "expected " + ordinalCount(c, isBool ? "value" : "number") + ", got " +
+                  std::to_string(n);
     addIssue(issues, Severity::Error, "wrong-count", text.size(), std::move(msg));
     return false;
   }
@@ -222,9 +224,14 @@ bool parseValueText(std::string_view text, FieldType type, FieldValue& out,
   out.nodes.clear();
   out.raw.clear();
   switch (type) {
-    case FieldType::Unknown: out.raw.assign(text); return true;
-    case FieldType::SFString: out.strings.emplace_back(text); return true;
-    case FieldType::MFString: return parseMFString(text, out, issues);
+    case FieldType::Unknown:
+      out.raw.assign(text);
+      return true;
+    case FieldType::SFString:
+      out.strings.emplace_back(text);
+      return true;
+    case FieldType::MFString:
+      return parseMFString(text, out, issues);
     case FieldType::SFNode:
     case FieldType::MFNode: {
       std::size_t b = 0, e = text.size();
@@ -233,11 +240,13 @@ bool parseValueText(std::string_view text, FieldType type, FieldValue& out,
       std::string_view t = text.substr(b, e - b);
       if (t.empty() || t == "NULL" || t == "null") return true;
       addIssue(issues, Severity::Error, "bad-node", b,
-               quoted(t) + " is not a node value (nodes are child elements; only NULL may be "
-                           "written as text)");
+               quoted(t) +
+                   " is not a node value (nodes are child elements; only NULL may be "
+                   "written as text)");
       return false;
     }
-    default: return parseNumbers(text, type, out, issues);
+    default:
+      return parseNumbers(text, type, out, issues);
   }
 }
 

@@ -25,7 +25,7 @@ namespace hanim::parser {
 //   bad-node             SFNode/MFNode text other than NULL / empty
 struct ValueTextIssue {
   Severity severity = Severity::Error;
-  const char* code = "";  // one of the codes above (static strings)
+  const char* code = "";   // one of the codes above (static strings)
   std::size_t offset = 0;  // byte offset in the text where the problem starts
   std::string message;     // without the field name: "'(0.5' is not a number"
 };

@@ -47,16 +47,18 @@ bool isHtmlAttr(std::string_view n) { return n == "class" || n == "id" || n == "
 
 }  // namespace
 
-bool XmlReader::parseValue(std::string_view text, FieldType type, FieldValue& out,
-                           SourceLoc loc, std::string_view what) {
-  std::vector<ValueTextIssue> issues;
+bool XmlReader::parseValue(std::string_view text, FieldType type, FieldValue& out, SourceLoc loc,
+                           std::string_view what, std::string_view what2) {
+  std::vector<ValueTextIssue> issues;  // allocates only when there is something to say
   bool ok = parseValueText(text, type, out, &issues);
   for (const ValueTextIssue& i : issues) {
-    std::string msg = i.severity == Severity::Error
-                          ? "bad " + std::string(fieldTypeName(type)) + " value for " +
-                                std::string(what) + ": " + i.message
-                          : std::string(fieldTypeName(type)) + " " + std::string(what) + ": " +
-                                i.message;
+    // The field's description is built only here: this runs for every attribute.
+    std::string desc(what);
+    if (!what2.empty()) desc += " '" + std::string(what2) + "'";
+    std::string msg =
+        i.severity == Severity::Error
+            ? "bad " + std::string(fieldTypeName(type)) + " value for " + desc + ": " + i.message
+            : std::string(fieldTypeName(type)) + " " + desc + ": " + i.message;
     out_.diagnostics.add(i.severity, i.code, name_, loc, std::move(msg));
   }
   return ok;
@@ -83,9 +85,9 @@ bool XmlReader::readNodeElement(const xmlNode* el, int depth, NodePtr& node,
     node = readProtoInstance(el, loc, depth);
     return true;
   }
-  static constexpr std::string_view kMisplaced[] = {"connect", "IS", "field",
-                                                    "ProtoInterface", "ProtoBody", "Scene",
-                                                    "head", "X3D", "meta", "component"};
+  static constexpr std::string_view kMisplaced[] = {
+      "connect", "IS",   "field", "ProtoInterface", "ProtoBody",
+      "Scene",   "head", "X3D",   "meta",           "component"};
   for (std::string_view m : kMisplaced)
     if (name == m) {
       error("unexpected-element", loc, "<" + std::string(name) + "> is not allowed here");
@@ -185,7 +187,7 @@ void XmlReader::readFieldAttribute(const xmlAttr* a, Node& node, SourceLoc elLoc
     node.fields.push_back(std::move(f));
     return;
   }
-  parseValue(value, fi->type, f.value, loc, node.type + " '" + std::string(an) + "'");
+  parseValue(value, fi->type, f.value, loc, node.type, an);
   node.fields.push_back(std::move(f));
 }
 
@@ -210,7 +212,7 @@ void XmlReader::readBuiltinFieldValue(const xmlNode* el, Node& node) {
     f.value.type = FieldType::Unknown;
     f.value.raw = std::move(text);
   } else {
-    parseValue(text, fi->type, f.value, loc, node.type + " '" + name + "'");
+    parseValue(text, fi->type, f.value, loc, node.type, name);
   }
   node.fields.push_back(std::move(f));
 }

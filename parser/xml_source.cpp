@@ -26,10 +26,26 @@ XmlSource::XmlSource(std::string_view text) : text_(text) {
 }
 
 SourceLoc XmlSource::locAt(std::size_t offset) const {
-  auto it = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset);
-  std::size_t line = static_cast<std::size_t>(it - lineStarts_.begin());  // 1-based
-  return {static_cast<std::uint32_t>(line),
-          static_cast<std::uint32_t>(offset - lineStarts_[line - 1] + 1)};
+  std::size_t line = lastLine_;  // 0-based index into lineStarts_
+  if (offset >= lineStarts_[line]) {
+    // Document-order lookups: step forward a few lines, else fall back to bisection.
+    std::size_t steps = 0;
+    while (line + 1 < lineStarts_.size() && lineStarts_[line + 1] <= offset && steps < 8) {
+      ++line;
+      ++steps;
+    }
+    if (line + 1 < lineStarts_.size() && lineStarts_[line + 1] <= offset) {
+      auto it = std::upper_bound(lineStarts_.begin() + static_cast<std::ptrdiff_t>(line),
+                                 lineStarts_.end(), offset);
+      line = static_cast<std::size_t>(it - lineStarts_.begin()) - 1;
+    }
+  } else {
+    auto it = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset);
+    line = static_cast<std::size_t>(it - lineStarts_.begin()) - 1;
+  }
+  lastLine_ = line;
+  return {static_cast<std::uint32_t>(line + 1),
+          static_cast<std::uint32_t>(offset - lineStarts_[line] + 1)};
 }
 
 std::size_t XmlSource::skipMarkup(std::size_t lt) const {

@@ -116,7 +116,7 @@ void XmlReader::readFieldDecl(const xmlNode* el, SourceLoc loc, FieldDecl& d, bo
     else if (!mayHaveValue)
       warning("value-ignored", vl,
               std::string(accessTypeName(d.access)) + " field '" + d.name + "' takes no value");
-    parseValue(text, d.type, d.value, vl, "field '" + d.name + "'");
+    parseValue(text, d.type, d.value, vl, "field", d.name);
     d.hasValue = true;
   } else {
     d.value.type = d.type;
@@ -298,8 +298,7 @@ void XmlReader::readFieldValue(const xmlNode* el, SourceLoc loc, Node& node, int
   FieldType type = fd ? fd->type : FieldType::Unknown;
   if (const xmlAttr* v = findAttr(el, "value")) {
     std::string buf;
-    parseValue(attrValue(v, buf), type, f.value, attrLoc("value", loc),
-               "fieldValue '" + f.name + "'");
+    parseValue(attrValue(v, buf), type, f.value, attrLoc("value", loc), "fieldValue", f.name);
   } else {
     f.value.type = type;
   }
@@ -347,8 +346,8 @@ void XmlReader::readIs(const xmlNode* el, Node& node, int depth) {
     if (node.info && !node.unknownType && !node.info->findField(is.nodeField) &&
         !std::any_of(node.userFields.begin(), node.userFields.end(),
                      [&](const FieldDecl& d) { return d.name == is.nodeField; }) &&
-        !(node.type == "Script" || node.type == "ComposedShader" ||
-          node.type == "ShaderProgram" || node.type == "PackagedShader"))
+        !(node.type == "Script" || node.type == "ComposedShader" || node.type == "ShaderProgram" ||
+          node.type == "PackagedShader"))
       error("unknown-field", attrLoc("nodeField", cl),
             node.type + " has no field '" + is.nodeField + "'");
     if (node.proto && !node.proto->findField(is.nodeField))
@@ -420,7 +419,7 @@ void XmlReader::closeScope() {
       // A warning: the scene itself is complete, only this ROUTE cannot connect.
       if (!s.imported.count(node))
         warning("route-unknown-node", loc,
-              std::string("ROUTE ") + side + " node '" + node + "' is not defined");
+                std::string("ROUTE ") + side + " node '" + node + "' is not defined");
       return;
     }
     const Node& n = *it->second;

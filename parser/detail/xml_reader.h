@@ -36,7 +36,7 @@ struct Scope {
     SourceLoc loc;        // of the first USE
   };
   std::unordered_map<std::string, Forward> forward;  // USE before DEF
-  std::unordered_map<std::string, bool> imported;     // IMPORT AS names
+  std::unordered_map<std::string, bool> imported;    // IMPORT AS names
   std::unordered_map<std::string, std::shared_ptr<ProtoDecl>> protos;
   std::vector<Route> routes;  // copies, checked when the scope closes (DEFs may come later)
 };
@@ -71,15 +71,14 @@ class XmlReader {
   std::string defaultContainerField(const NodePtr& child) const;
   // Parses attribute text into a typed value, reporting problems at `loc`.
   bool parseValue(std::string_view text, FieldType type, FieldValue& out, SourceLoc loc,
-                  std::string_view what);
+                  std::string_view what, std::string_view what2 = {});
 
   // --- statements (xml_statements.cpp) ---
   void readBody(const xmlNode* parent, Body& body, int depth);  // Scene / ProtoBody children
   bool readStatement(const xmlNode* el, int depth);  // ROUTE/IMPORT/EXPORT/Proto*; false if not
   void readProtoDeclare(const xmlNode* el, SourceLoc loc, int depth);
   void readExternProtoDeclare(const xmlNode* el, SourceLoc loc, int depth);
-  void readFieldDecl(const xmlNode* el, SourceLoc loc, FieldDecl& decl, bool external,
-                     int depth);
+  void readFieldDecl(const xmlNode* el, SourceLoc loc, FieldDecl& decl, bool external, int depth);
   NodePtr readProtoInstance(const xmlNode* el, SourceLoc loc, int depth);
   void readFieldValue(const xmlNode* el, SourceLoc loc, Node& node, int depth);
   void readIs(const xmlNode* el, Node& node, int depth);
@@ -98,7 +97,7 @@ class XmlReader {
   ReadResult& out_;
   XmlSource source_;
   std::vector<Scope> scopes_;
-  std::vector<const Node*> open_;  // nodes being built (a USE of one is a cycle)
+  std::vector<const Node*> open_;   // nodes being built (a USE of one is a cycle)
   bool forwardUseAllowed_ = false;  // X3D 4.1+: USE may come before its DEF (X_ITE, Mantis 1526)
   bool depthReported_ = false;
 };

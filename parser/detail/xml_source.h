@@ -39,6 +39,7 @@ class XmlSource {
 
   std::string_view text_;
   std::vector<std::uint32_t> lineStarts_;
+  mutable std::size_t lastLine_ = 0;  // index of the line found last: lookups mostly go forward
   std::size_t cursor_ = 0;
   std::vector<RawAttr> attrs_;  // of the last tag found
 };

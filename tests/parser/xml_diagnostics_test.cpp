@@ -12,8 +12,8 @@ namespace {
 
 // Wraps scene content in a minimal document; the content starts on line 3, column 1.
 std::string doc(const std::string& scene, const std::string& version = "4.0") {
-  return "<?xml version='1.0'?>\n<X3D profile='Full' version='" + version + "'><Scene>\n" +
-         scene + "\n</Scene></X3D>\n";
+  return "<?xml version='1.0'?>\n<X3D profile='Full' version='" + version + "'><Scene>\n" + scene +
+         "\n</Scene></X3D>\n";
 }
 
 void expectAt(const ReadResult& r, const char* code, unsigned line, unsigned column,
@@ -54,8 +54,9 @@ TEST_CASE("an unknown attribute of a known node is an unknown-field error at its
 }
 
 TEST_CASE("a bad number is reported at the attribute") {
-  auto r = readXmlText(doc("<Shape><Appearance>\n  <Material diffuseColor='(0.5 0.5 0.5)'/>"
-                           "</Appearance></Shape>"));
+  auto r =
+      readXmlText(doc("<Shape><Appearance>\n  <Material diffuseColor='(0.5 0.5 0.5)'/>"
+                      "</Appearance></Shape>"));
   expectAt(r, "bad-number", 4, 13);
   CHECK(r.diagnostics.find("bad-number")->message.find("bad SFColor value") == 0);
   auto w = readXmlText(doc("<Transform translation='0 0'/>"));
@@ -106,12 +107,12 @@ TEST_CASE("a DEF name given twice gives a warning at the second") {
 }
 
 TEST_CASE("an unknown fieldValue of a ProtoInstance is an error at its name") {
-  auto r = readXmlText(doc(
-      "<ProtoDeclare name='P'><ProtoInterface>\n"
-      "<field name='size' type='SFFloat' accessType='inputOutput' value='1'/>\n"
-      "</ProtoInterface><ProtoBody><Group/></ProtoBody></ProtoDeclare>\n"
-      "<ProtoInstance name='P'><fieldValue name='size' value='2'/>\n"
-      " <fieldValue name='colour' value='1 0 0'/></ProtoInstance>"));
+  auto r =
+      readXmlText(doc("<ProtoDeclare name='P'><ProtoInterface>\n"
+                      "<field name='size' type='SFFloat' accessType='inputOutput' value='1'/>\n"
+                      "</ProtoInterface><ProtoBody><Group/></ProtoBody></ProtoDeclare>\n"
+                      "<ProtoInstance name='P'><fieldValue name='size' value='2'/>\n"
+                      " <fieldValue name='colour' value='1 0 0'/></ProtoInstance>"));
   expectAt(r, "unknown-field", 7, 14);
   CHECK(r.diagnostics.errorCount() == 1);
 }
@@ -127,8 +128,9 @@ TEST_CASE("fieldValue of an inputOnly field and a set_ attribute cannot take val
 }
 
 TEST_CASE("nodes straight under <X3D> give missing-scene at the first of them") {
-  auto r = readXmlText("<?xml version='1.0'?>\n<X3D profile='Full' version='4.0'>\n"
-                       "  <NavigationInfo/>\n  <Group/>\n</X3D>\n");
+  auto r = readXmlText(
+      "<?xml version='1.0'?>\n<X3D profile='Full' version='4.0'>\n"
+      "  <NavigationInfo/>\n  <Group/>\n</X3D>\n");
   expectAt(r, "missing-scene", 3, 3);
   CHECK(r.scene.rootNodes().size() == 2);  // still read
 }
@@ -142,8 +144,9 @@ TEST_CASE("a missing profile is an error and a missing version a warning") {
 }
 
 TEST_CASE("unknown elements are kept raw with a warning; H-Anim 1.x names are forgiven") {
-  auto r = readXmlText(doc("<Group>\n  <Fancy a='1, 2' b='x'><Box/></Fancy>\n</Group>\n"
-                           "<Joint name='l_knee' center='0 1 0'/>"));
+  auto r =
+      readXmlText(doc("<Group>\n  <Fancy a='1, 2' b='x'><Box/></Fancy>\n</Group>\n"
+                      "<Joint name='l_knee' center='0 1 0'/>"));
   expectAt(r, "unknown-node", 4, 3, Severity::Warning);
   expectAt(r, "hanim-unprefixed", 6, 1, Severity::Warning);
   CHECK(r.ok());
@@ -166,18 +169,20 @@ TEST_CASE("a child that fits no field of its parent is a bad-container-field err
 }
 
 TEST_CASE("ROUTEs to unknown nodes warn and to unknown fields are errors") {
-  auto r = readXmlText(doc("<TimeSensor DEF='T'/>\n<ROUTE fromNode='T' fromField='fraction' "
-                           "toNode='X' toField='set_y'/>\n<ROUTE fromNode='T' "
-                           "fromField='fraction_changed' toNode='T' toField='set_bogus'/>"));
+  auto r =
+      readXmlText(doc("<TimeSensor DEF='T'/>\n<ROUTE fromNode='T' fromField='fraction' "
+                      "toNode='X' toField='set_y'/>\n<ROUTE fromNode='T' "
+                      "fromField='fraction_changed' toNode='T' toField='set_bogus'/>"));
   expectAt(r, "route-unknown-node", 4, 1, Severity::Warning);
   expectAt(r, "route-unknown-field", 4, 1);
   CHECK(r.diagnostics.errorCount() == 2);  // 'fraction' (line 4) and 'set_bogus' (line 5)
 }
 
 TEST_CASE("EXPORT in a ProtoBody and IS outside one are errors") {
-  auto r = readXmlText(doc("<ProtoDeclare name='P'><ProtoBody><Group DEF='G'/>\n"
-                           "  <EXPORT localDEF='G'/></ProtoBody></ProtoDeclare>\n"
-                           "<Group><IS><connect nodeField='children' protoField='c'/></IS></Group>"));
+  auto r =
+      readXmlText(doc("<ProtoDeclare name='P'><ProtoBody><Group DEF='G'/>\n"
+                      "  <EXPORT localDEF='G'/></ProtoBody></ProtoDeclare>\n"
+                      "<Group><IS><connect nodeField='children' protoField='c'/></IS></Group>"));
   expectAt(r, "export-in-proto", 4, 3);
   expectAt(r, "is-outside-proto", 5, 8);
 }
@@ -210,14 +215,14 @@ TEST_CASE("a file over the size limit is refused") {
 TEST_CASE("a billion-laughs entity bomb is rejected or harmless") {
   std::string bomb = "<?xml version='1.0'?>\n<!DOCTYPE X3D [\n<!ENTITY a0 'ha'>\n";
   for (int i = 1; i <= 10; ++i)
-    bomb += "<!ENTITY a" + std::to_string(i) + " '" + std::string() + "&a" +
-            std::to_string(i - 1) + ";&a" + std::to_string(i - 1) + ";&a" +
-            std::to_string(i - 1) + ";&a" + std::to_string(i - 1) + ";&a" +
-            std::to_string(i - 1) + ";&a" + std::to_string(i - 1) + ";&a" +
-            std::to_string(i - 1) + ";&a" + std::to_string(i - 1) + ";&a" +
+    bomb += "<!ENTITY a" + std::to_string(i) + " '" + std::string() + "&a" + std::to_string(i - 1) +
+            ";&a" + std::to_string(i - 1) + ";&a" + std::to_string(i - 1) + ";&a" +
+            std::to_string(i - 1) + ";&a" + std::to_string(i - 1) + ";&a" + std::to_string(i - 1) +
+            ";&a" + std::to_string(i - 1) + ";&a" + std::to_string(i - 1) + ";&a" +
             std::to_string(i - 1) + ";&a" + std::to_string(i - 1) + ";'>\n";
-  bomb += "]>\n<X3D profile='Full' version='4.0'><Scene>\n"
-          "<WorldInfo title='&a10;'/><Group>&a10;</Group></Scene></X3D>\n";
+  bomb +=
+      "]>\n<X3D profile='Full' version='4.0'><Scene>\n"
+      "<WorldInfo title='&a10;'/><Group>&a10;</Group></Scene></X3D>\n";
   auto r = readXmlText(bomb);
   // Either libxml2 refuses the amplification, or the references stay unexpanded.
   std::size_t total = 0;

@@ -38,9 +38,10 @@ TEST_CASE("the head keeps components, units and meta with extra attributes") {
 }
 
 TEST_CASE("fields are typed by the node table, in source order, with their locations") {
-  auto r = readXmlText("<X3D profile='Full' version='4.0'><Scene>\n"
-                       "<Transform DEF='T' translation='1 2 3' class='c'>\n"
-                       "  <Shape><Box size='1,2,3'/></Shape>\n</Transform></Scene></X3D>");
+  auto r = readXmlText(
+      "<X3D profile='Full' version='4.0'><Scene>\n"
+      "<Transform DEF='T' translation='1 2 3' class='c'>\n"
+      "  <Shape><Box size='1,2,3'/></Shape>\n</Transform></Scene></X3D>");
   CHECK(r.diagnostics.empty());
   auto roots = r.scene.rootNodes();
   REQUIRE(roots.size() == 1);
@@ -62,10 +63,11 @@ TEST_CASE("fields are typed by the node table, in source order, with their locat
 }
 
 TEST_CASE("ROUTEs nested in nodes are hoisted after the node, in document order") {
-  auto r = readXmlText("<X3D profile='Full' version='4.0'><Scene>\n"
-                       "<Group><TimeSensor DEF='T'/><PositionInterpolator DEF='P'/>\n"
-                       "<ROUTE fromNode='T' fromField='fraction_changed' toNode='P' "
-                       "toField='set_fraction'/></Group><Group/></Scene></X3D>");
+  auto r = readXmlText(
+      "<X3D profile='Full' version='4.0'><Scene>\n"
+      "<Group><TimeSensor DEF='T'/><PositionInterpolator DEF='P'/>\n"
+      "<ROUTE fromNode='T' fromField='fraction_changed' toNode='P' "
+      "toField='set_fraction'/></Group><Group/></Scene></X3D>");
   CHECK(r.diagnostics.empty());
   auto& st = r.scene.body.statements;
   REQUIRE(st.size() == 3);
@@ -112,11 +114,12 @@ TEST_CASE("ProtoDeclare, ProtoInstance with fieldValues, IS and ExternProtoDecla
 }
 
 TEST_CASE("Script user fields and CDATA source become userFields and url entries") {
-  auto r = readXmlText("<X3D profile='Full' version='4.0'><Scene>\n"
-                       "<Script DEF='S' url='\"a.js\"'><field name='x' type='SFInt32' "
-                       "accessType='initializeOnly' value='3'/>\n"
-                       "<![CDATA[ecmascript:function initialize(){}]]>\n<![CDATA[b.js]]>"
-                       "</Script></Scene></X3D>");
+  auto r = readXmlText(
+      "<X3D profile='Full' version='4.0'><Scene>\n"
+      "<Script DEF='S' url='\"a.js\"'><field name='x' type='SFInt32' "
+      "accessType='initializeOnly' value='3'/>\n"
+      "<![CDATA[ecmascript:function initialize(){}]]>\n<![CDATA[b.js]]>"
+      "</Script></Scene></X3D>");
   CHECK(r.diagnostics.empty());
   NodePtr s = r.scene.rootNodes().at(0);
   REQUIRE(s->userFields.size() == 1);
@@ -179,8 +182,7 @@ TEST_CASE("JinLOA4Animated keeps the comma-separated MFString with its escaped p
   forEachNode(r.scene.body, [&](const NodePtr& n) {
     if (n->type != "ImageTexture" || found) return;
     const Field* url = n->field("url");
-    if (url && url->value.strings.size() == 2 &&
-        url->value.strings[0].find("C:%5CUsers") == 0)
+    if (url && url->value.strings.size() == 2 && url->value.strings[0].find("C:%5CUsers") == 0)
       found = true;
   });
   CHECK(found);
