@@ -48,6 +48,7 @@ constexpr Entry kTable[] = {
     {kMixamo, "Spine", "vl5"},
     {kMixamo, "Spine1", "vt10"},
     {kMixamo, "Spine2", "vt1"},
+    {kGeneric, "Spine", "vl5"},
     {kBiovision, "Chest", "vl5"},
     {kBiovision, "Chest2", "vt10"},
     // CMU pelvis links (offset 0 from Hips, normally unrotated) and hand.

@@ -142,8 +142,9 @@ class Reader {
       : lex_(text), name_(name), limits_(limits), m_(out.motion), diags_(out.diagnostics) {}
 
   void run() {
-    if (!readHierarchy()) return;
-    readMotion();
+    if (readHierarchy()) readMotion();
+    // A CHANNELS line cut short by an error leaves names past the last joint's range.
+    m_.channels.resize(m_.channelStart.back());
   }
 
  private:
@@ -175,7 +176,6 @@ class Reader {
         error("bvh-missing-root", t.loc, "expected ROOT, found " + quoted(t.text));
         return false;
       } else if (equalsIgnoreCase(t.text, "MOTION")) {
-        motionLoc_ = t.loc;
         return true;
       } else if (t.eof()) {
         error("bvh-missing-motion", t.loc, "the file ends without a MOTION section");
@@ -294,6 +294,12 @@ class Reader {
   }
 
   bool readChannels(const Token& keyword, int joint) {
+    if (static_cast<std::size_t>(joint) + 1 != m_.jointCount()) {
+      // The flat channel layout needs each joint's channels before its children's.
+      error("bvh-unexpected-token", keyword.loc,
+            "CHANNELS of joint '" + m_.names[joint] + "' after its child joints");
+      return false;
+    }
     if (m_.channelStart[joint + 1] != m_.channelStart[joint]) {
       error("bvh-unexpected-token", keyword.loc,
             "a second CHANNELS line for joint '" + m_.names[joint] + "'");
@@ -450,7 +456,6 @@ class Reader {
   const BvhReadLimits& limits_;
   BvhMotion& m_;
   parser::Diagnostics& diags_;
-  SourceLoc motionLoc_;
   std::unordered_map<std::string_view, int> seen_;
   std::vector<std::uint32_t> firstLine_;
 };
