@@ -58,7 +58,7 @@ endif()
 
 include(GNUInstallDirs)
 install(TARGETS hanim_core EXPORT hanimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY parser hanim ik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY parser hanim anim ik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(EXPORT hanimTargets NAMESPACE hanim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hanim)
 file(WRITE ${PROJECT_BINARY_DIR}/hanimConfig.cmake
      "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3)\nfind_dependency(LibXml2)\nfind_dependency(ZLIB)\ninclude(\${CMAKE_CURRENT_LIST_DIR}/hanimTargets.cmake)\n")

@@ -259,3 +259,26 @@ TEST_CASE("readBvhFile reports a missing file without a location") {
   REQUIRE(r.diagnostics.find("bvh-read-failed"));
   CHECK(r.diagnostics.find("bvh-read-failed")->loc.line == 0);
 }
+
+TEST_CASE("thousands of frames with the data broken into lines of any length") {
+  constexpr int kFrames = 5000, kJoints = 20;
+  std::string s =
+      "HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition "
+      "Zrotation Xrotation Yrotation\n";
+  for (int j = 1; j < kJoints; ++j)
+    s += "JOINT J" + std::to_string(j) +
+         "\n{\nOFFSET 0 1 0\nCHANNELS 3 Zrotation Xrotation "
+         "Yrotation\n";
+  s += std::string(kJoints, '}') + "\nMOTION\nFrames: " + std::to_string(kFrames) +
+       "\nFrame Time: 0.01\n";
+  const int channels = 6 + 3 * (kJoints - 1);
+  for (long i = 0; i < long{kFrames} * channels; ++i) {
+    s += std::to_string(i % 1000) + "." + std::to_string(i % 7);
+    s += (i % 7 == 6) ? "\r\n" : " ";  // 7 values a line, whatever the frame length
+  }
+  auto r = readBvh(s, "big");
+  REQUIRE(r.ok());
+  CHECK(r.motion.frameCount == kFrames);
+  const long at = 4321L * channels + 17;
+  CHECK(r.motion.value(4321, 17) == doctest::Approx((at % 1000) + (at % 7) / 10.0));
+}
