@@ -122,9 +122,8 @@ TEST_CASE("a red sphere renders without a display: not blank, red centre, centre
   Extent expected;
   for (SbVec3f p : {SbVec3f(a, 0, h), SbVec3f(-a, 0, h), SbVec3f(0, a, h), SbVec3f(0, -a, h)})
     expected.add(project(render.viewVolume, p, 200, 200));
-  MESSAGE("sphere box x ", box.xmin, "..", box.xmax, " y ", box.ymin, "..", box.ymax,
-          "; projected x ", expected.xmin, "..", expected.xmax, " y ", expected.ymin, "..",
-          expected.ymax);
+  INFO("sphere box x ", box.xmin, "..", box.xmax, " y ", box.ymin, "..", box.ymax, "; projected x ",
+       expected.xmin, "..", expected.xmax, " y ", expected.ymin, "..", expected.ymax);
   checkBoxMatches(box, expected, 2.0);
   sphere->unref();
 }
