@@ -1,0 +1,113 @@
+#include "viewer/window.h"
+
+#include <GL/gl.h>
+#include <Inventor/Qt/SoQt.h>
+#include <Inventor/Qt/viewers/SoQtExaminerViewer.h>
+#include <Inventor/nodes/SoNode.h>
+
+#include <QTimer>
+#include <QWidget>
+#include <cstdlib>
+#include <cstring>
+
+#include "viewer/png_file.h"
+
+namespace hanim::viewer {
+namespace {
+
+// An examiner viewer that can copy what it has just drawn: actualRedraw runs with the GL
+// context current and before the buffer swap, so the back buffer holds the finished frame.
+class CapturingViewer : public SoQtExaminerViewer {
+ public:
+  explicit CapturingViewer(QWidget* parent) : SoQtExaminerViewer(parent) {}
+
+  bool captureNextFrame = false;
+  Image captured;
+  int framesDrawn = 0;
+
+ protected:
+  void actualRedraw() override {
+    SoQtExaminerViewer::actualRedraw();
+    ++framesDrawn;
+    if (!captureNextFrame) return;
+    captureNextFrame = false;
+    const SbVec2s size = getGLSize();
+    Image bottomUp(size[0], size[1], 3);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(isDoubleBuffer() ? GL_BACK : GL_FRONT);
+    glReadPixels(0, 0, size[0], size[1], GL_RGB, GL_UNSIGNED_BYTE, bottomUp.pixels.data());
+    captured = Image(size[0], size[1], 3);
+    const std::size_t row = static_cast<std::size_t>(size[0]) * 3;
+    for (int y = 0; y < size[1]; ++y)
+      std::memcpy(captured.pixels.data() + y * row,
+                  bottomUp.pixels.data() + (size[1] - 1 - y) * row, row);
+  }
+};
+
+bool haveDisplay() {
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  const char* platform = std::getenv("QT_QPA_PLATFORM");
+  return (display && *display) || (wayland && *wayland) || (platform && *platform);
+}
+
+}  // namespace
+
+int runViewerWindow(SoNode* root, const WindowOptions& options, std::string* error) {
+  auto fail = [&](const std::string& message) {
+    if (error) *error = message;
+    return 1;
+  };
+  if (!root) return fail("runViewerWindow: no scene graph");
+  if (!haveDisplay())
+    return fail(
+        "runViewerWindow: no X display (DISPLAY is unset); run under Xvfb or use the "
+        "headless renderer");
+  static bool started = false;
+  if (started) return fail("runViewerWindow: only one window per process");
+  started = true;
+
+  QWidget* mainWindow = SoQt::init(options.title.c_str());
+  if (!mainWindow) return fail("runViewerWindow: SoQt::init failed");
+  root->ref();
+  auto* viewer = new CapturingViewer(mainWindow);
+  viewer->setDecoration(options.decorations ? TRUE : FALSE);
+  viewer->setBackgroundColor(
+      SbColor(options.background.r, options.background.g, options.background.b));
+  viewer->setSize(SbVec2s(static_cast<short>(options.width), static_cast<short>(options.height)));
+  viewer->setTitle(options.title.c_str());
+  // Order matters: viewAll before the window is shown fits to a 0-sized viewport and the view
+  // stays black (seen on these machines).
+  viewer->show();
+  SoQt::show(mainWindow);
+  viewer->setSceneGraph(root);
+  viewer->viewAll();
+
+  std::string screenshotError;
+  QTimer redrawTimer;  // in test mode, draw frames continuously as an animation would
+  if (options.quitAfterMs > 0) {
+    QObject::connect(&redrawTimer, &QTimer::timeout, [viewer] { viewer->scheduleRedraw(); });
+    redrawTimer.start(40);
+    QTimer::singleShot(options.quitAfterMs, [&] {
+      if (!options.screenshotPath.empty()) {
+        viewer->captureNextFrame = true;
+        viewer->render();  // draws now, synchronously
+        if (viewer->captured.empty())
+          screenshotError = "runViewerWindow: no frame was captured";
+        else
+          screenshotError = writePng(viewer->captured, options.screenshotPath);
+      }
+      redrawTimer.stop();
+      SoQt::exitMainLoop();
+    });
+  }
+  SoQt::mainLoop();
+
+  delete viewer;
+  root->unrefNoDelete();  // the caller's node, as renderToImage treats it
+  if (!screenshotError.empty()) return fail(screenshotError);
+  if (error) error->clear();
+  return 0;
+}
+
+}  // namespace hanim::viewer
