@@ -1,8 +1,8 @@
 #include "viewer/png_file.h"
 
-#include <doctest/doctest.h>
 #include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/nodes/SoSphere.h>
+#include <doctest/doctest.h>
 
 #include <cstdint>
 #include <filesystem>

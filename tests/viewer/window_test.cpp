@@ -3,12 +3,12 @@
 // binary down and no window appears on the developer's desktop.
 #include "viewer/window.h"
 
+#include <Inventor/SoDB.h>
 #include <Inventor/nodes/SoComplexity.h>
 #include <Inventor/nodes/SoMaterial.h>
 #include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/nodes/SoSphere.h>
 #include <doctest/doctest.h>
-#include <Inventor/SoDB.h>
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
