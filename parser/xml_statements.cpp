@@ -37,7 +37,7 @@ void XmlReader::readBody(const xmlNode* parent, Body& body, int depth) {
 
 bool XmlReader::readStatement(const xmlNode* el, int depth) {
   std::string_view n = xmlName(el);
-  Scope& scope = scopes_.back();
+  XmlScope& scope = scopes_.back();
   if (n == "ROUTE") {
     Route r{attrString(el, "fromNode"), attrString(el, "fromField"), attrString(el, "toNode"),
             attrString(el, "toField"), locate(el)};
@@ -358,7 +358,7 @@ void XmlReader::readIs(const xmlNode* el, Node& node, int depth) {
 }
 
 NodePtr XmlReader::defineNode(const std::string& def, SourceLoc loc) {
-  Scope& s = scopes_.back();
+  XmlScope& s = scopes_.back();
   NodePtr n;
   auto fw = s.forward.find(def);
   if (fw != s.forward.end()) {
@@ -381,7 +381,7 @@ NodePtr XmlReader::defineNode(const std::string& def, SourceLoc loc) {
 }
 
 NodePtr XmlReader::useNode(const std::string& use, SourceLoc loc) {
-  Scope& s = scopes_.back();
+  XmlScope& s = scopes_.back();
   auto it = s.defs.find(use);
   if (it != s.defs.end()) {
     if (std::find(open_.begin(), open_.end(), it->second.get()) != open_.end()) {
@@ -397,12 +397,12 @@ NodePtr XmlReader::useNode(const std::string& use, SourceLoc loc) {
   auto n = std::make_shared<Node>();
   n->def = use;
   n->loc = loc;
-  s.forward.emplace(use, Scope::Forward{n, loc});
+  s.forward.emplace(use, XmlScope::Forward{n, loc});
   return n;
 }
 
 void XmlReader::closeScope() {
-  Scope& s = scopes_.back();
+  XmlScope& s = scopes_.back();
   std::vector<std::pair<SourceLoc, std::string>> undefined;
   for (auto& [name, fw] : s.forward)
     if (!s.imported.count(name)) undefined.emplace_back(fw.loc, name);

@@ -27,7 +27,7 @@ inline std::string_view xmlName(const xmlAttr* a) {
 }
 
 // A DEF/USE naming scope: the scene, or one ProtoBody.
-struct Scope {
+struct XmlScope {
   Body* body = nullptr;
   const ProtoDecl* proto = nullptr;  // the PROTO whose body this is (IS targets its interface)
   std::unordered_map<std::string, NodePtr> defs;  // latest DEF of each name so far
@@ -96,7 +96,7 @@ class XmlReader {
   const ReadOptions& options_;
   ReadResult& out_;
   XmlSource source_;
-  std::vector<Scope> scopes_;
+  std::vector<XmlScope> scopes_;
   std::vector<const Node*> open_;   // nodes being built (a USE of one is a cycle)
   bool forwardUseAllowed_ = false;  // X3D 4.1+: USE may come before its DEF (X_ITE, Mantis 1526)
   bool depthReported_ = false;
