@@ -1,0 +1,24 @@
+// readClassic: VRML97 (`#VRML V2.0 utf8`) and X3D classic (`#X3D V4.0 utf8`) text.
+#include <algorithm>
+
+#include "parser/detail/classic_parser.h"
+#include "parser/read.h"
+
+namespace hanim::parser {
+
+ReadResult readClassic(std::string_view text, const std::string& name,
+                       const ReadOptions& options) {
+  ReadResult result;
+  result.scene.sourcePath = name;
+  if (text.size() > options.limits.maxFileBytes) {
+    result.diagnostics.error("file-too-large", name, {1, 1},
+                             "the file is larger than the limit of " +
+                                 std::to_string(options.limits.maxFileBytes) + " bytes");
+    return result;
+  }
+  detail::ClassicParser parser(text, name, options, result);
+  parser.run();
+  return result;
+}
+
+}  // namespace hanim::parser
