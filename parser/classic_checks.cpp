@@ -41,6 +41,27 @@ EventField builtinField(const NodeTypeInfo& info, std::string_view name, FileVer
   return f;
 }
 
+// A declared field (PROTO interface, Script field) as ROUTE sees it; set_x / x_changed name
+// the events of an inputOutput x.
+EventField declaredField(const std::vector<FieldDecl>& decls, std::string_view name) {
+  for (const FieldDecl& d : decls)
+    if (d.name == name) return {d.type, d.access, true};
+  std::string_view base;
+  AccessType access;
+  if (name.starts_with("set_")) {
+    base = name.substr(4);
+    access = AccessType::InputOnly;
+  } else if (name.ends_with("_changed")) {
+    base = name.substr(0, name.size() - 8);
+    access = AccessType::OutputOnly;
+  } else {
+    return {};
+  }
+  for (const FieldDecl& d : decls)
+    if (d.name == base && d.access == AccessType::InputOutput) return {d.type, access, true};
+  return {};
+}
+
 }  // namespace
 
 void ClassicParser::checkIs(const Token& fieldTok, FieldType type, AccessType access,
@@ -193,14 +214,11 @@ void ClassicParser::checkRoute(Scope& s, const PendingRoute& pr) {
       return;
     }
     if (n.proto) {
-      if (const FieldDecl* fd = n.proto->findField(field)) out = {fd->type, fd->access, true};
+      out = declaredField(n.proto->interface, field);
     } else if (n.info) {
       out = builtinField(*n.info, field, version());
     }
-    if (!out.found) {
-      for (const FieldDecl& d : n.userFields)
-        if (d.name == field) out = {d.type, d.access, true};
-    }
+    if (!out.found) out = declaredField(n.userFields, field);
     if (!out.found) {
       warning("route-unknown-field", fieldLoc,
               "ROUTE: " + n.type + " '" + nodeName + "' has no field '" + field + "'");

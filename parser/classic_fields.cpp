@@ -15,7 +15,7 @@ std::string accessWord(AccessType a, bool x3d) {
 
 bool ClassicParser::parseFieldInBody(Node& node, const NodeTyping& ty, const Token& nameTok) {
   mfWithoutBrackets_ = false;
-  lastFieldName_.assign(nameTok.text);
+  lastFieldName_ = nameTok.text;
   lastFieldLoc_ = nameTok.loc;
   const std::string_view name = nameTok.text;
   const bool isIs = lex_->peek().isId("IS");
@@ -128,7 +128,7 @@ bool ClassicParser::parseUserField(Node& node, const Token& accessTok, bool allo
   Token typeTok, nameTok;
   if (!expectId("a field type", typeTok)) return false;
   if (!expectId("a field name", nameTok)) return false;
-  lastFieldName_.assign(nameTok.text);
+  lastFieldName_ = nameTok.text;
   lastFieldLoc_ = nameTok.loc;
   std::optional<FieldType> ft = fieldTypeFromName(typeTok.text);
   if (!ft)

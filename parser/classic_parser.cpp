@@ -293,7 +293,13 @@ NodePtr ClassicParser::parseNode(const Token& typeTok, const Token* defTok, cons
   Token openTok = lex_->next();
   ++depth_;
   open_.push_back(node.get());
+  const std::string_view outerField = lastFieldName_;
+  const SourceLoc outerLoc = lastFieldLoc_;
+  const bool outerMf = mfWithoutBrackets_;
   parseNodeBody(*node, typing, openTok);
+  lastFieldName_ = outerField;
+  lastFieldLoc_ = outerLoc;
+  mfWithoutBrackets_ = outerMf;
   open_.pop_back();
   --depth_;
   return node;
@@ -335,6 +341,8 @@ void ClassicParser::resyncInBody(const NodeTyping& ty, const Node& node) {
 }
 
 void ClassicParser::parseNodeBody(Node& node, const NodeTyping& ty, const Token& open) {
+  lastFieldName_ = {};
+  mfWithoutBrackets_ = false;
   while (!stopped()) {
     const Token& t = lex_->peek();
     if (t.is(TokenKind::RBrace)) {
@@ -359,7 +367,12 @@ void ClassicParser::parseNodeBody(Node& node, const NodeTyping& ty, const Token&
       if (t.is(TokenKind::Number) && mfWithoutBrackets_) {
         error("mf-without-brackets", t.loc,
               "a value with more than one element must be written in [ ] (the field '" +
-                  lastFieldName_ + "' at " + locText(lastFieldLoc_) + " took only one)");
+                  std::string(lastFieldName_) + "' at " + locText(lastFieldLoc_) +
+                  " took only one)");
+      } else if (t.is(TokenKind::Number) && !lastFieldName_.empty()) {
+        error("too-many-values", t.loc,
+              "too many numbers for the field '" + std::string(lastFieldName_) + "' at " +
+                  locText(lastFieldLoc_) + "; expected a field name or '}'");
       } else {
         error(t.is(TokenKind::RBracket) ? "unbalanced" : "unexpected-token", t.loc,
               "expected a field name or '}' in " + node.type + ", found " + tokenText(t));

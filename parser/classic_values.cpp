@@ -246,15 +246,21 @@ bool ClassicParser::parseNodeField(FieldType type, FieldValue& v, const Token& n
   if (type == FieldType::SFNode) return one(false);
   bool inList = lex_->peek().is(TokenKind::LBracket);
   bool dummy = false;
+  bool closedByBrace = false;
   bool ok = readList(
       *lex_, [&]() { return one(true); }, dummy, [&](const Token& open, const Token& t) {
-        if (t.is(TokenKind::End))
+        if (t.is(TokenKind::End)) {
           unexpectedEof("']'", open.loc);
-        else
-          error("unbalanced", t.loc, "expected ']' to close the '[' at " +
-                                         std::to_string(open.loc.line) + ":" +
-                                         std::to_string(open.loc.column) + ", found '}'");
+          return;
+        }
+        error("unbalanced", t.loc, "expected ']' to close the '[' at " +
+                                       std::to_string(open.loc.line) + ":" +
+                                       std::to_string(open.loc.column) + ", found '}'");
+        // Taken as the list's end: a '}' written for ']' leaves the enclosing node open.
+        lex_->next();
+        closedByBrace = true;
       });
+  if (closedByBrace) return true;
   if (!ok && inList && !stopped()) skipToListEnd();
   return ok;
 }

@@ -18,6 +18,15 @@ ReadResult readClassic(std::string_view text, const std::string& name,
   }
   detail::ClassicParser parser(text, name, options, result);
   parser.run();
+  // Checks made at the end of a scope report late; give the diagnostics in file order.
+  std::vector<Diagnostic> all = result.diagnostics.all();
+  std::stable_sort(all.begin(), all.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return a.loc.line != b.loc.line ? a.loc.line < b.loc.line : a.loc.column < b.loc.column;
+  });
+  Diagnostics sorted;
+  for (Diagnostic& d : all)
+    sorted.add(d.severity, std::move(d.code), std::move(d.file), d.loc, std::move(d.message));
+  result.diagnostics = std::move(sorted);
   return result;
 }
 

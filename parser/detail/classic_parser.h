@@ -140,7 +140,7 @@ class ClassicParser {
   std::unordered_set<std::string> warnedTypes_;
   std::vector<std::shared_ptr<ProtoDecl>> allProtos_;
   bool mfWithoutBrackets_ = false;  // the last field value was an MF value without [ ]
-  std::string lastFieldName_;
+  std::string_view lastFieldName_;  // views into the source text
   SourceLoc lastFieldLoc_;
   std::size_t headerEnd_ = 0;  // offset where the statements begin
   SourceLoc headerEndLoc_{1, 1};
