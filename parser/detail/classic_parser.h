@@ -113,13 +113,14 @@ class ClassicParser {
   void checkProtoRecursion();
 
   // Diagnostics helpers.
+  // After a fatal error (limits) nothing more is reported: the rest would be noise.
   void error(const char* code, SourceLoc loc, std::string msg) {
-    out_.diagnostics.error(code, name_, loc, std::move(msg));
+    if (!stopped()) out_.diagnostics.error(code, name_, loc, std::move(msg));
   }
   void warning(const char* code, SourceLoc loc, std::string msg) {
-    out_.diagnostics.warning(code, name_, loc, std::move(msg));
+    if (!stopped()) out_.diagnostics.warning(code, name_, loc, std::move(msg));
   }
-  bool stopped() const { return fatal_ || lex_->limitHit(); }
+  bool stopped() const { return fatal_ || (lex_ && lex_->limitHit()); }
   Scope& scope() { return *scopes_.back(); }
   FileVersion version() const { return {!x3d_, versionMajor_}; }
 
