@@ -8,9 +8,7 @@
 namespace hanim::parser::detail {
 namespace {
 
-std::string locText(SourceLoc l) {
-  return std::to_string(l.line) + ":" + std::to_string(l.column);
-}
+std::string locText(SourceLoc l) { return std::to_string(l.line) + ":" + std::to_string(l.column); }
 
 struct EventField {
   FieldType type = FieldType::Unknown;
@@ -70,8 +68,7 @@ void ClassicParser::checkIs(const Token& fieldTok, FieldType type, AccessType ac
   const FieldDecl* fd = proto->findField(protoTok.text);
   if (!fd) {
     error("is-unknown-field", protoTok.loc,
-          "PROTO " + proto->name + " has no interface field '" + std::string(protoTok.text) +
-              "'");
+          "PROTO " + proto->name + " has no interface field '" + std::string(protoTok.text) + "'");
     return;
   }
   if (type != FieldType::Unknown && fd->type != FieldType::Unknown && fd->type != type) {
@@ -100,8 +97,9 @@ void ClassicParser::finishScope(Scope& s) {
       s.dropped.insert(fu.placeholder.get());
       if (imported)
         warning("use-imported", fu.loc,
-                "USE " + fu.name + " refers to an IMPORTed node; it is resolved at run time and "
-                "not kept in the scene");
+                "USE " + fu.name +
+                    " refers to an IMPORTed node; it is resolved at run time and "
+                    "not kept in the scene");
       else
         error("undefined-use", fu.loc,
               "USE " + fu.name + ": no node named '" + fu.name + "' is DEFined" +
@@ -209,8 +207,8 @@ void ClassicParser::checkRoute(Scope& s, const PendingRoute& pr) {
     const Node& n = *it->second;
     if (n.unknownType) {
       warning("route-unresolved", nodeLoc,
-              "ROUTE: '" + nodeName + "' is of the unknown type " + n.type +
-                  "; its field '" + field + "' cannot be checked");
+              "ROUTE: '" + nodeName + "' is of the unknown type " + n.type + "; its field '" +
+                  field + "' cannot be checked");
       return;
     }
     if (n.proto) {
@@ -229,8 +227,7 @@ void ClassicParser::checkRoute(Scope& s, const PendingRoute& pr) {
     if (!okAccess) {
       error("route-bad-access", fieldLoc,
             "ROUTE: '" + nodeName + "." + field + "' is " +
-                std::string(x3d_ ? accessTypeName(out.access)
-                                 : vrml97AccessTypeName(out.access)) +
+                std::string(x3d_ ? accessTypeName(out.access) : vrml97AccessTypeName(out.access)) +
                 (from ? " and cannot send events" : " and cannot receive events"));
       out.found = false;
     }
@@ -265,8 +262,7 @@ void ClassicParser::checkProtoRecursion() {
     if (d > options_.limits.maxProtoDepth) {
       error("proto-too-deep", p->loc,
             "instantiating PROTO " + p->name + " nests " + std::to_string(d) +
-                " PROTOs, more than the limit " +
-                std::to_string(options_.limits.maxProtoDepth));
+                " PROTOs, more than the limit " + std::to_string(options_.limits.maxProtoDepth));
       return;
     }
   }

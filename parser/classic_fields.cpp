@@ -98,8 +98,8 @@ bool ClassicParser::parseFieldInBody(Node& node, const NodeTyping& ty, const Tok
     }
     const FieldType ftype = legacyFieldType(ty.info->name, fi->name, version()).value_or(fi->type);
     AccessType acc = fi->access;
-    if (fi->name != lookup) acc = lookup.starts_with("set_") ? AccessType::InputOnly
-                                                              : AccessType::OutputOnly;
+    if (fi->name != lookup)
+      acc = lookup.starts_with("set_") ? AccessType::InputOnly : AccessType::OutputOnly;
     if (isIs) {
       parseIs(node, nameTok, fi->name != lookup ? lookup : fi->name, ftype, acc, true);
       return true;
@@ -166,9 +166,9 @@ void ClassicParser::parseIs(Node& node, const Token& fieldTok, std::string_view 
   if (checked) {
     checkIs(fieldTok, type, access, pt);
   } else if (!scope().proto->findField(pt.text)) {
-    error("is-unknown-field", pt.loc,
-          "PROTO " + scope().proto->name + " has no interface field '" + std::string(pt.text) +
-              "'");
+    error(
+        "is-unknown-field", pt.loc,
+        "PROTO " + scope().proto->name + " has no interface field '" + std::string(pt.text) + "'");
   }
 }
 

@@ -141,8 +141,8 @@ bool ClassicParser::headStatement(const Token& kw) {
     if (!expectId("a component name after COMPONENT", name)) return true;
     c.name = std::string(name.text);
     if (!lex_->peek().is(TokenKind::Colon)) {
-      error("bad-statement", lex_->peek().loc, "expected ':' and a level after COMPONENT " +
-                                                   c.name);
+      error("bad-statement", lex_->peek().loc,
+            "expected ':' and a level after COMPONENT " + c.name);
       return true;
     }
     lex_->next();

@@ -117,10 +117,22 @@ Token ClassicLexer::scan() {
       return t;
     }
     switch (c) {
-      case '{': t.kind = TokenKind::LBrace; ++pos_; break;
-      case '}': t.kind = TokenKind::RBrace; ++pos_; break;
-      case '[': t.kind = TokenKind::LBracket; ++pos_; break;
-      case ']': t.kind = TokenKind::RBracket; ++pos_; break;
+      case '{':
+        t.kind = TokenKind::LBrace;
+        ++pos_;
+        break;
+      case '}':
+        t.kind = TokenKind::RBrace;
+        ++pos_;
+        break;
+      case '[':
+        t.kind = TokenKind::LBracket;
+        ++pos_;
+        break;
+      case ']':
+        t.kind = TokenKind::RBracket;
+        ++pos_;
+        break;
       case '"': {
         ++pos_;
         const std::size_t first = pos_;
@@ -154,11 +166,10 @@ Token ClassicLexer::scan() {
         break;
       }
       default: {
-        const bool numberStart =
-            isDigit(static_cast<char>(c)) ||
-            ((c == '+' || c == '-' || c == '.') && pos_ + 1 < n &&
-             (isDigit(s[pos_ + 1]) ||
-              (s[pos_ + 1] == '.' && c != '.' && pos_ + 2 < n && isDigit(s[pos_ + 2]))));
+        const bool numberStart = isDigit(static_cast<char>(c)) ||
+                                 ((c == '+' || c == '-' || c == '.') && pos_ + 1 < n &&
+                                  (isDigit(s[pos_ + 1]) || (s[pos_ + 1] == '.' && c != '.' &&
+                                                            pos_ + 2 < n && isDigit(s[pos_ + 2]))));
         if (numberStart) {
           ++pos_;
           while (pos_ < n && (cls[static_cast<unsigned char>(s[pos_])] & kNumRest)) ++pos_;

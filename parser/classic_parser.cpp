@@ -1,7 +1,7 @@
 // Statements, nodes and node bodies of the classic encoding.
-#include <algorithm>
-
 #include "parser/detail/classic_parser.h"
+
+#include <algorithm>
 
 namespace hanim::parser::detail {
 namespace {
@@ -14,17 +14,18 @@ bool isHAnimAlias(std::string_view t) {
   return t == "Humanoid" || t == "Joint" || t == "Segment" || t == "Site" || t == "Displacer";
 }
 
-std::string locText(SourceLoc l) {
-  return std::to_string(l.line) + ":" + std::to_string(l.column);
-}
+std::string locText(SourceLoc l) { return std::to_string(l.line) + ":" + std::to_string(l.column); }
 
 }  // namespace
 
 std::string tokenText(const Token& t) {
   switch (t.kind) {
-    case TokenKind::End: return "end of file";
-    case TokenKind::String: return "a string";
-    default: return "'" + std::string(t.text) + "'";
+    case TokenKind::End:
+      return "end of file";
+    case TokenKind::String:
+      return "a string";
+    default:
+      return "'" + std::string(t.text) + "'";
   }
 }
 
@@ -57,8 +58,7 @@ bool ClassicParser::expectId(const char* what, Token& out) {
     if (!stopped())
       error("unexpected-eof", t.loc, std::string("unexpected end of file: expected ") + what);
   } else {
-    error("unexpected-token", t.loc,
-          std::string("expected ") + what + ", found " + tokenText(t));
+    error("unexpected-token", t.loc, std::string("expected ") + what + ", found " + tokenText(t));
   }
   return false;
 }
@@ -88,15 +88,15 @@ void ClassicParser::parseStatements(Scope& s, bool untilBrace) {
     if (t.is(TokenKind::End)) return;  // callers report a missing '}'
     if (untilBrace && t.is(TokenKind::RBrace)) return;
     if (!t.is(TokenKind::Identifier)) {
-      error(t.is(TokenKind::RBrace) || t.is(TokenKind::RBracket) ? "unbalanced"
-                                                                   : "unexpected-token",
-            t.loc, "expected a node or a statement, found " + tokenText(t));
+      error(
+          t.is(TokenKind::RBrace) || t.is(TokenKind::RBracket) ? "unbalanced" : "unexpected-token",
+          t.loc, "expected a node or a statement, found " + tokenText(t));
       skipBalanced();
       continue;
     }
     if (parseBodyStatement(t)) continue;
-    if (x3d_ && (t.text == "PROFILE" || t.text == "COMPONENT" || t.text == "UNIT" ||
-                 t.text == "META")) {
+    if (x3d_ &&
+        (t.text == "PROFILE" || t.text == "COMPONENT" || t.text == "UNIT" || t.text == "META")) {
       Token kw = lex_->next();
       error("misplaced-statement", kw.loc,
             std::string(kw.text) + " must come right after the header, before any node");

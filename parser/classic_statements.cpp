@@ -103,9 +103,8 @@ void ClassicParser::parseProto(const Token& kw) {
   auto& slot = outer.protos[name.text];
   if (slot)
     warning("duplicate-proto", kw.loc,
-            "PROTO " + p->name + " is declared again (first at " +
-                std::to_string(slot->loc.line) + ":" + std::to_string(slot->loc.column) +
-                "); later instances use this one");
+            "PROTO " + p->name + " is declared again (first at " + std::to_string(slot->loc.line) +
+                ":" + std::to_string(slot->loc.column) + "); later instances use this one");
   slot = p;
   allProtos_.push_back(p);
   outer.body->statements.emplace_back(std::move(p));
@@ -147,8 +146,7 @@ void ClassicParser::parseRoute(const Token& kw) {
       !expectId("a field name", fromField))
     return;
   if (!lex_->peek().isId("TO")) {
-    error("bad-route", lex_->peek().loc,
-          "expected TO in ROUTE, found " + tokenText(lex_->peek()));
+    error("bad-route", lex_->peek().loc, "expected TO in ROUTE, found " + tokenText(lex_->peek()));
     return;
   }
   lex_->next();

@@ -8,7 +8,7 @@ namespace hanim::parser::detail {
 namespace {
 
 const char* ordinal(int i) {
-  static const char* const k[] = {"1st", "2nd", "3rd", "4th", "5th", "6th", "7th", "8th",
+  static const char* const k[] = {"1st", "2nd",  "3rd",  "4th",  "5th",  "6th",  "7th",  "8th",
                                   "9th", "10th", "11th", "12th", "13th", "14th", "15th", "16th"};
   return i >= 0 && i < 16 ? k[i] : "next";
 }
@@ -210,15 +210,14 @@ bool ClassicParser::parseStringField(FieldType type, FieldValue& v, const Token&
   };
   if (type == FieldType::SFString) return one();
   bool inList = lex_->peek().is(TokenKind::LBracket);
-  bool ok = readList(
-      *lex_, one, mfWithoutBrackets_, [&](const Token& open, const Token& t) {
-        if (t.is(TokenKind::End))
-          unexpectedEof("']'", open.loc);
-        else
-          error("unbalanced", t.loc, "expected ']' to close the '[' at " +
-                                         std::to_string(open.loc.line) + ":" +
-                                         std::to_string(open.loc.column) + ", found '}'");
-      });
+  bool ok = readList(*lex_, one, mfWithoutBrackets_, [&](const Token& open, const Token& t) {
+    if (t.is(TokenKind::End))
+      unexpectedEof("']'", open.loc);
+    else
+      error("unbalanced", t.loc,
+            "expected ']' to close the '[' at " + std::to_string(open.loc.line) + ":" +
+                std::to_string(open.loc.column) + ", found '}'");
+  });
   if (!ok && inList) skipToListEnd();
   mfWithoutBrackets_ = false;  // a second string is not mistaken for a field name anyway
   return ok;
@@ -239,8 +238,8 @@ bool ClassicParser::parseNodeField(FieldType type, FieldValue& v, const Token& n
     }
     error(t.is(TokenKind::End) ? "unexpected-eof" : "bad-value", t.loc,
           std::string("expected a node") + (inList ? "" : " or NULL") + " for " +
-              std::string(fieldTypeName(type)) + " '" + std::string(nameTok.text) +
-              "', found " + tokenText(t));
+              std::string(fieldTypeName(type)) + " '" + std::string(nameTok.text) + "', found " +
+              tokenText(t));
     return false;
   };
   if (type == FieldType::SFNode) return one(false);
@@ -248,14 +247,15 @@ bool ClassicParser::parseNodeField(FieldType type, FieldValue& v, const Token& n
   bool dummy = false;
   bool closedByBrace = false;
   bool ok = readList(
-      *lex_, [&]() { return one(true); }, dummy, [&](const Token& open, const Token& t) {
+      *lex_, [&]() { return one(true); }, dummy,
+      [&](const Token& open, const Token& t) {
         if (t.is(TokenKind::End)) {
           unexpectedEof("']'", open.loc);
           return;
         }
-        error("unbalanced", t.loc, "expected ']' to close the '[' at " +
-                                       std::to_string(open.loc.line) + ":" +
-                                       std::to_string(open.loc.column) + ", found '}'");
+        error("unbalanced", t.loc,
+              "expected ']' to close the '[' at " + std::to_string(open.loc.line) + ":" +
+                  std::to_string(open.loc.column) + ", found '}'");
         // Taken as the list's end: a '}' written for ']' leaves the enclosing node open.
         lex_->next();
         closedByBrace = true;
@@ -275,8 +275,10 @@ bool ClassicParser::parseGenericValue(FieldValue& v, const Token& nameTok) {
     return true;
   };
   switch (t.kind) {
-    case TokenKind::Number: return rawRun(TokenKind::Number);
-    case TokenKind::String: return rawRun(TokenKind::String);
+    case TokenKind::Number:
+      return rawRun(TokenKind::Number);
+    case TokenKind::String:
+      return rawRun(TokenKind::String);
     case TokenKind::LBracket: {
       const Token& first = lex_->peek(1);
       if (first.is(TokenKind::Identifier) && !isBoolWord(first.text)) {

@@ -6,8 +6,7 @@
 
 namespace hanim::parser {
 
-ReadResult readClassic(std::string_view text, const std::string& name,
-                       const ReadOptions& options) {
+ReadResult readClassic(std::string_view text, const std::string& name, const ReadOptions& options) {
   ReadResult result;
   result.scene.sourcePath = name;
   if (text.size() > options.limits.maxFileBytes) {

@@ -15,8 +15,7 @@ struct FileVersion {
 };
 
 // The X3D 4 name of `field` as spelled in a file of this version, or empty when unchanged.
-std::string_view currentFieldName(std::string_view nodeType, std::string_view field,
-                                  FileVersion v);
+std::string_view currentFieldName(std::string_view nodeType, std::string_view field, FileVersion v);
 // The field's type in a file of this version when it differs from X3D 4's.
 std::optional<FieldType> legacyFieldType(std::string_view nodeType, std::string_view x3dField,
                                          FileVersion v);

@@ -53,8 +53,8 @@ struct Scope {
 struct NodeTyping {
   const NodeTypeInfo* info = nullptr;  // built-in (or the HAnim node for an alias)
   const ProtoDecl* proto = nullptr;
-  bool hanimAlias = false;    // `Joint` without a PROTO: typed as HAnimJoint, forgiving
-  bool userFields = false;    // Script / shader: may declare fields
+  bool hanimAlias = false;  // `Joint` without a PROTO: typed as HAnimJoint, forgiving
+  bool userFields = false;  // Script / shader: may declare fields
 };
 
 class ClassicParser {
@@ -135,7 +135,7 @@ class ClassicParser {
   int depth_ = 0;
   bool fatal_ = false;
   std::vector<Scope*> scopes_;
-  std::vector<const Node*> open_;           // nodes whose body is being read (USE cycles)
+  std::vector<const Node*> open_;             // nodes whose body is being read (USE cycles)
   std::vector<const ProtoDecl*> openProtos_;  // PROTOs whose body is being read
   std::unordered_map<const ProtoDecl*, std::vector<const ProtoDecl*>> protoUses_;
   std::unordered_set<std::string> warnedTypes_;

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <unordered_set>
 #include <map>
 #include <sstream>
+#include <unordered_set>
 
 #include "parser/read.h"
 #include "tests/support/paths.h"
@@ -95,5 +95,93 @@ TEST_SUITE("parser") {
       }
     }
     CHECK(files > 100);
+  }
+
+  TEST_CASE(
+      "classic corpus: unknowns.x3dv survives; its only errors are the unknown PROTO fields") {
+    const fs::path p = hanim::test::sharedDir() / "conformance/x_ite-tests/unknowns.x3dv";
+    if (!fs::exists(p)) return;
+    // Genuinely invalid: X3D has no unknown fields, and Test is a PROTO with one field `known`.
+    ReadResult r = readFile(p);
+    for (const Diagnostic& d : r.diagnostics.all())
+      if (d.severity == Severity::Error) CHECK_MESSAGE(d.code == "unknown-field", format(d));
+    CHECK(r.diagnostics.errorCount() == 11);  // bool, int, ..., mixed, child, children
+    CHECK(r.scene.rootNodes().size() == 2);
+  }
+
+  TEST_CASE("classic corpus: x_ite facts hold after reading") {
+    const fs::path dir = hanim::test::sharedDir() / "conformance/x_ite-tests";
+    if (!fs::exists(dir)) return;
+    ReadResult esc = readFile(dir / "escape-sequences.x3dv");
+    REQUIRE(esc.scene.rootNodes().size() == 1);
+    const auto& strings = esc.scene.rootNodes()[0]->userFields.at(0).value.strings;
+    CHECK(strings == std::vector<std::string>{R"(\"\)", R"(\\\a\"")", R"(\\"\\)"});
+
+    ReadResult ubd = readFile(dir / "use-before-def.x3dv");
+    auto roots = ubd.scene.rootNodes();
+    REQUIRE(roots.size() == 8);
+    auto child = [&](int i) { return roots[i]->field("children")->value.nodes.at(0); };
+    CHECK(child(0) == child(1));
+    CHECK(child(1) == child(2));
+    CHECK(child(3) == child(4));
+    CHECK(child(4) == child(5));
+    CHECK(child(6) != child(3));
+    CHECK(child(7) == child(6));
+    CHECK(ubd.diagnostics.find("use-before-def"));  // X3D 4.0: resolved, with a warning
+
+    // bom.txt is base64; decoded it is a VRML97 file with a BOM and CRLF.
+    std::string b64 = slurp(dir / "bom.txt"), bytes;
+    int bits = 0, acc = 0;
+    for (char c : b64) {
+      int v = c >= 'A' && c <= 'Z'   ? c - 'A'
+              : c >= 'a' && c <= 'z' ? c - 'a' + 26
+              : c >= '0' && c <= '9' ? c - '0' + 52
+              : c == '+'             ? 62
+              : c == '/'             ? 63
+                                     : -1;
+      if (v < 0) continue;
+      acc = (acc << 6) | v;
+      if ((bits += 6) >= 8) bytes += static_cast<char>((acc >> (bits -= 8)) & 0xFF);
+    }
+    ReadResult bom = readClassic(bytes, "bom.wrl", {});
+    CHECK_MESSAGE(bom.ok(), errorsOf(bom));
+    CHECK(bom.scene.rootNodes().size() == 27);
+  }
+
+  TEST_CASE("classic corpus: external models read without errors, with SOURCES.md's counts") {
+    if (!hanim::test::haveShared()) return;
+    struct Expect {
+      const char* file;
+      const char* type;
+      int count;
+    };
+    const Expect expects[] = {
+        {"freewrl/nancy_h-anim.wrl", "Joint", 17},
+        {"freewrl/nancy_h-anim.wrl", "Segment", 16},
+        {"freewrl/gunner.wrl", "Joint", 41},
+        {"freewrl/gunner.wrl", "Segment", 40},
+        {"freewrl/gunner.wrl", "Site", 1},
+        {"openhrp3/sample1.wrl", "Joint", 30},
+        {"openhrp3/sample1.wrl", "Segment", 30},
+        {"jshumanoids/JinLOA4_new_graal.wrl", "HAnimJoint", 146},
+        {"jshumanoids/JinLOA4_new_graal.wrl", "HAnimSegment", 146},
+        {"xj3d/DiamondManLOA-0.wrl", "HAnimJoint", 17},
+        {"xj3d/DiamondManLOA-0.wrl", "HAnimSite", 11},
+        {"hanimutilitykit/JoeHAnimKick1a.x3dv", "HAnimJoint", 89},
+        {"hier2x3d/Humanoid1NoSegSite.x3dv", "HAnimJoint", 18},
+        {"castle-engine-demo-models/hanim_transforms.x3dv", "HAnimJoint", 1},
+        {"h3dapi/LOA1_WalkAnimation.wrl", "OrientationInterpolator", 18},
+    };
+    std::map<std::string, std::map<std::string, int>> counts;
+    for (const auto& e : fs::recursive_directory_iterator(hanim::test::external(""))) {
+      if (!e.is_regular_file() || !isClassic(e.path())) continue;
+      ReadResult r = readFile(e.path());
+      CHECK_MESSAGE(r.ok(), errorsOf(r));
+      countTypes(r.scene.body, counts[fs::relative(e.path(), hanim::test::external("")).string()]);
+    }
+    for (const Expect& x : expects) {
+      INFO(x.file << " " << x.type);
+      CHECK(counts[x.file][x.type] == x.count);
+    }
   }
 }

@@ -11,9 +11,7 @@ using hanim::test::readText;
 namespace {
 const char* kX3d = "#X3D V3.3 utf8\nPROFILE Immersive\n";  // two lines
 ReadResult x3d(const std::string& body) { return readText(kX3d + body); }
-ReadResult vrml(const std::string& body) {
-  return readText("#VRML V2.0 utf8\n" + body, "t.wrl");
-}
+ReadResult vrml(const std::string& body) { return readText("#VRML V2.0 utf8\n" + body, "t.wrl"); }
 }  // namespace
 
 TEST_SUITE("parser") {
@@ -88,25 +86,24 @@ TEST_SUITE("parser") {
   }
 
   TEST_CASE("classic diagnostics: PROTO instances and IS") {
-    auto p = x3d(
-        "PROTO P [ inputOutput SFFloat f 1 inputOnly SFBool go ] { Group {} }\n"
-        "P { g 2 }\nP { go TRUE }\n");
+    auto p =
+        x3d("PROTO P [ inputOutput SFFloat f 1 inputOnly SFBool go ] { Group {} }\n"
+            "P { g 2 }\nP { go TRUE }\n");
     checkAt(p, "unknown-field", 4, 5);
     checkAt(p, "event-assignment", 5, 5);
-    auto type = x3d(
-        "PROTO P [\n  inputOutput SFVec3d bounds 1 1 1\n] {\n  Group {\n"
-        "    bboxSize IS bounds\n  }\n}\n");
+    auto type =
+        x3d("PROTO P [\n  inputOutput SFVec3d bounds 1 1 1\n] {\n  Group {\n"
+            "    bboxSize IS bounds\n  }\n}\n");
     checkAt(type, "is-type-mismatch", 7, 5);
-    auto access = x3d(
-        "PROTO P [\n  inputOutput SFVec3f bounds 1 1 1\n] {\n  Group {\n"
-        "    bboxSize IS bounds\n  }\n}\n");
+    auto access =
+        x3d("PROTO P [\n  inputOutput SFVec3f bounds 1 1 1\n] {\n  Group {\n"
+            "    bboxSize IS bounds\n  }\n}\n");
     checkAt(access, "is-access-mismatch", 7, 5);
     checkAt(x3d("PROTO P [ ] { Group { bboxSize IS nope } }"), "is-unknown-field", 3, 35);
     checkAt(x3d("Group { bboxSize IS nope }"), "is-outside-proto", 3, 18);
     checkAt(x3d("PROTO P [ ] { P { } }"), "proto-recursion", 3, 15);
     checkAt(x3d("PROTO A [ ] { PROTO B [ ] { A { } } B { } }"), "proto-recursion", 3, 29);
-    checkAt(x3d("PROTO P [ ] { Group {} }\nPROTO P [ ] { Shape {} }\n"), "duplicate-proto", 4,
-            1);
+    checkAt(x3d("PROTO P [ ] { Group {} }\nPROTO P [ ] { Shape {} }\n"), "duplicate-proto", 4, 1);
     checkAt(x3d("PROTO P [ ] { }"), "empty-proto-body", 3, 13);
     checkAt(x3d("PROTO P [ inputOutput SFInt32 a 1 inputOutput SFInt32 a 2 ] { Group {} }"),
             "duplicate-field", 3, 55);
@@ -119,10 +116,9 @@ TEST_SUITE("parser") {
     checkAt(ex, "export-in-proto", 5, 3);
     checkAt(x3d("DEF T TimeSensor {}\nROUTE T.fraction_changed TO bar.set_x\n"),
             "route-unknown-node", 4, 29);
-    checkAt(x3d("DEF T TimeSensor {}\nROUTE T.nope TO T.set_loop\n"), "route-unknown-field", 4,
+    checkAt(x3d("DEF T TimeSensor {}\nROUTE T.nope TO T.set_loop\n"), "route-unknown-field", 4, 9);
+    checkAt(x3d("DEF T TimeSensor {}\nROUTE T.set_loop TO T.set_enabled\n"), "route-bad-access", 4,
             9);
-    checkAt(x3d("DEF T TimeSensor {}\nROUTE T.set_loop TO T.set_enabled\n"), "route-bad-access",
-            4, 9);
     checkAt(x3d("DEF T TimeSensor {}\nROUTE T.fraction_changed TO T.set_loop\n"),
             "route-type-mismatch", 4, 31);
     checkAt(vrml("DEF T Foo {}\nROUTE T.a TO T.b\n"), "route-unresolved", 3, 7);
@@ -139,9 +135,9 @@ TEST_SUITE("parser") {
   }
 
   TEST_CASE("classic diagnostics: one run reports several errors") {
-    auto r = x3d(
-        "Transform {\n  translation 0 0\n  children [ Shape { apperance Appearance {} } ]\n"
-        "}\nShape { geometry Box { size \"x\" } }\nGroup { children USE Q }\n");
+    auto r =
+        x3d("Transform {\n  translation 0 0\n  children [ Shape { apperance Appearance {} } ]\n"
+            "}\nShape { geometry Box { size \"x\" } }\nGroup { children USE Q }\n");
     CHECK(r.diagnostics.errorCount() == 4);
     CHECK(hasAt(r, "bad-value", 5, 3));
     CHECK(hasAt(r, "unknown-field", 5, 22));

@@ -1,8 +1,9 @@
 // readClassic on small inline scenes: what ends up in the Scene.
+#include "tests/support/classic_read.h"
+
 #include <doctest/doctest.h>
 
 #include "parser/node_table.h"
-#include "tests/support/classic_read.h"
 
 using namespace hanim::parser;
 using hanim::test::diagnosticsText;
@@ -275,8 +276,7 @@ P { n 4 }
   }
 
   TEST_CASE("classic read: X3D 3 CADLayer.visible is an MFBool") {
-    auto r = readText(
-        "#X3D V3.1 utf8\nPROFILE Immersive\nCADLayer { visible [ TRUE FALSE ] }\n");
+    auto r = readText("#X3D V3.1 utf8\nPROFILE Immersive\nCADLayer { visible [ TRUE FALSE ] }\n");
     CHECK_MESSAGE(r.ok(), diagnosticsText(r));
     CHECK(root(r)->field("visible")->value.type == FieldType::MFBool);
   }
