@@ -205,6 +205,13 @@ void ClassicParser::checkRoute(Scope& s, const PendingRoute& pr) {
       return;
     }
     const Node& n = *it->second;
+    if (staticOf_.count(&n)) {
+      error("static-group-route", nodeLoc,
+            "ROUTE: '" + nodeName +
+                "' is inside a StaticGroup, whose content sends and "
+                "receives no events");
+      return;
+    }
     if (n.unknownType) {
       warning("route-unresolved", nodeLoc,
               "ROUTE: '" + nodeName + "' is of the unknown type " + n.type + "; its field '" +

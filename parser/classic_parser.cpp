@@ -182,6 +182,16 @@ NodePtr ClassicParser::parseUse(const Token& useTok) {
                 locText(n->loc) + ") would make the node contain itself");
       return nullptr;
     }
+    const Node* defGroup = nullptr;
+    if (auto g = staticOf_.find(n.get()); g != staticOf_.end()) defGroup = g->second;
+    const Node* useGroup = openStatic_.empty() ? nullptr : openStatic_.front();
+    if (defGroup != useGroup)
+      error("static-group-use", useTok.loc,
+            defGroup ? "USE " + std::string(name.text) +
+                           " outside the StaticGroup that defines it (the group's content "
+                           "cannot be shared)"
+                     : "USE " + std::string(name.text) +
+                           " inside a StaticGroup refers to a node defined outside it");
     return n;
   }
   // Not defined yet: a later DEF may resolve it (X3D 4.1 allows that), else it is an error.
@@ -268,6 +278,7 @@ NodePtr ClassicParser::parseNode(const Token& typeTok, const Token* defTok, cons
               "DEF " + node->def + " is defined again (first at " + locText(slot->loc) +
                   "); later USE refers to this one");
     slot = node;
+    if (!openStatic_.empty()) staticOf_[node.get()] = openStatic_.front();
     if (s.hasForward) {
       auto it = s.forward.find(defName->text);
       if (it != s.forward.end()) {
@@ -293,6 +304,8 @@ NodePtr ClassicParser::parseNode(const Token& typeTok, const Token* defTok, cons
   Token openTok = lex_->next();
   ++depth_;
   open_.push_back(node.get());
+  const bool isStatic = node->info && node->info->name == "StaticGroup";
+  if (isStatic) openStatic_.push_back(node.get());
   const std::string_view outerField = lastFieldName_;
   const SourceLoc outerLoc = lastFieldLoc_;
   const bool outerMf = mfWithoutBrackets_;
@@ -300,6 +313,7 @@ NodePtr ClassicParser::parseNode(const Token& typeTok, const Token* defTok, cons
   lastFieldName_ = outerField;
   lastFieldLoc_ = outerLoc;
   mfWithoutBrackets_ = outerMf;
+  if (isStatic) openStatic_.pop_back();
   open_.pop_back();
   --depth_;
   return node;

@@ -137,6 +137,9 @@ class ClassicParser {
   std::vector<Scope*> scopes_;
   std::vector<const Node*> open_;             // nodes whose body is being read (USE cycles)
   std::vector<const ProtoDecl*> openProtos_;  // PROTOs whose body is being read
+  // StaticGroup rules: the outermost open StaticGroup, and where each DEF node lives.
+  std::vector<const Node*> openStatic_;
+  std::unordered_map<const Node*, const Node*> staticOf_;
   std::unordered_map<const ProtoDecl*, std::vector<const ProtoDecl*>> protoUses_;
   std::unordered_set<std::string> warnedTypes_;
   std::vector<std::shared_ptr<ProtoDecl>> allProtos_;

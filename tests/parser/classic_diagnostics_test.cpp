@@ -134,6 +134,17 @@ TEST_SUITE("parser") {
     checkAt(vrml("Joint { name \"a\" }"), "hanim-alias", 2, 1);
   }
 
+  TEST_CASE("classic diagnostics: StaticGroup content is neither shared nor routed") {
+    auto r =
+        x3d("StaticGroup { children Shape { appearance DEF A Appearance {} } }\n"
+            "Shape { appearance USE A }\nDEF B Appearance {}\n"
+            "StaticGroup { children Shape { appearance USE B material DEF M Material {} } }\n"
+            "DEF C ColorInterpolator {}\nROUTE C.value_changed TO M.diffuseColor\n");
+    checkAt(r, "static-group-use", 4, 20);
+    CHECK(hasAt(r, "static-group-use", 6, 43));
+    checkAt(r, "static-group-route", 8, 26);
+  }
+
   TEST_CASE("classic diagnostics: one run reports several errors") {
     auto r =
         x3d("Transform {\n  translation 0 0\n  children [ Shape { apperance Appearance {} } ]\n"

@@ -86,6 +86,9 @@ const Expected kExpected[] = {
     {"more/Appearance/multitexture.x3dv", "unknown-field", 20, 6},
     {"more/proto/is_access_mismatch.x3dv", "is-access-mismatch", 12, 5},
     {"more/proto/is_type_mismatch.x3dv", "is-type-mismatch", 11, 5},
+    {"more/groups/invalid_static_route.x3dv", "static-group-route", 23, 27},
+    {"more/groups/invalid_static_use.x3dv", "static-group-use", 33, 16},
+    {"more/groups/invalid_static_use.x3dv", "static-group-use", 59, 20},
 };
 
 std::string slurp(const fs::path& p) {
