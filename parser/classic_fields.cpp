@@ -42,10 +42,19 @@ bool ClassicParser::parseFieldInBody(Node& node, const NodeTyping& ty, const Tok
   if (ty.proto) {
     const FieldDecl* fd = ty.proto->findField(name);
     if (!fd) {
-      error("unknown-field", nameTok.loc,
-            std::string(ty.proto->external ? "EXTERNPROTO " : "PROTO ") + ty.proto->name +
-                " has no field '" + std::string(name) + "'");
-      return skipUnknown();
+      std::string msg = std::string(ty.proto->external ? "EXTERNPROTO " : "PROTO ") +
+                        ty.proto->name + " has no field '" + std::string(name) + "'";
+      if (!x3d_ || isIs) {
+        error("unknown-field", nameTok.loc, msg);
+        return skipUnknown();
+      }
+      // X3D browsers warn and go on (x_ite-tests/unknowns.x3dv); keep the value as written
+      // so that writing the scene loses nothing.
+      warning("unknown-field", nameTok.loc, msg + ": kept as written");
+      Field f{std::string(name), {}, nameTok.loc};
+      const bool ok = parseGenericValue(f.value, nameTok);
+      node.fields.push_back(std::move(f));
+      return ok;
     }
     if (isIs) {
       parseIs(node, nameTok, name, fd->type, fd->access, true);

@@ -115,9 +115,15 @@ void ClassicParser::parseStatements(Scope& s, bool untilBrace) {
     NodePtr n = parseNodeValue(ok);
     if (n && s.proto == nullptr && n->info && first.text != "USE") {
       std::string_view cf = n->info->containerField;
-      if (cf != "children" && cf != "value" && cf != "metadata")
-        error("non-child-root", n->loc,
-              n->type + " is not a child node type and cannot be a root node");
+      // VRML97 forbids it; X3D browsers accept it (x_ite-tests/statements.x3d has a root
+      // QuadSet), so X3D gets a warning.
+      if (cf != "children" && cf != "value" && cf != "metadata") {
+        std::string msg = n->type + " is not a child node type and cannot be a root node";
+        if (x3d_)
+          warning("non-child-root", n->loc, msg);
+        else
+          error("non-child-root", n->loc, msg);
+      }
     }
     if (n)
       s.body->statements[index] = std::move(n);

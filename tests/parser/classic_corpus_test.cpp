@@ -87,8 +87,6 @@ TEST_SUITE("parser") {
     for (const char* folder : {"xj3d-parsetest/valid", "x_ite-tests"}) {
       for (const auto& e : fs::recursive_directory_iterator(root / folder)) {
         if (!e.is_regular_file() || !isClassic(e.path())) continue;
-        // unknowns.x3dv gives unknown fields to a PROTO instance: errors by design (below).
-        if (e.path().filename() == "unknowns.x3dv") continue;
         ReadResult r = readFile(e.path());
         ++files;
         CHECK_MESSAGE(r.ok(), errorsOf(r));
@@ -97,15 +95,19 @@ TEST_SUITE("parser") {
     CHECK(files > 100);
   }
 
-  TEST_CASE(
-      "classic corpus: unknowns.x3dv survives; its only errors are the unknown PROTO fields") {
+  TEST_CASE("classic corpus: unknowns.x3dv survives, each unknown field warned and kept") {
     const fs::path p = hanim::test::sharedDir() / "conformance/x_ite-tests/unknowns.x3dv";
     if (!fs::exists(p)) return;
-    // Genuinely invalid: X3D has no unknown fields, and Test is a PROTO with one field `known`.
+    // X3D has no unknown fields; like X_ITE we warn at each one, and we keep the values.
     ReadResult r = readFile(p);
-    for (const Diagnostic& d : r.diagnostics.all())
-      if (d.severity == Severity::Error) CHECK_MESSAGE(d.code == "unknown-field", format(d));
-    CHECK(r.diagnostics.errorCount() == 11);  // bool, int, ..., mixed, child, children
+    CHECK(r.ok());
+    int unknownFields = 0;
+    for (const Diagnostic& d : r.diagnostics.all()) unknownFields += d.code == "unknown-field";
+    CHECK(unknownFields == 11);  // bool, int, ..., mixed, child, children
+    const Diagnostic* first = r.diagnostics.find("unknown-field");
+    REQUIRE(first);
+    CHECK(first->loc.line == 19);
+    CHECK(first->loc.column == 7);
     CHECK(r.scene.rootNodes().size() == 2);
   }
 
