@@ -433,6 +433,43 @@ function advanceTo(browser, t0Ms, T) {
 // ---------------------------------------------------------------------------------------------
 // One file
 
+// X3DBrowser.createX3DFromURL without its final scene.setLive(true): X_ITE's own FileLoader,
+// called the way the browser calls it, hands us the scene before any animation has run.
+//
+// That alone is not enough: a TimeSensor that starts while the file is parsed (loop TRUE,
+// startTime 0) sends fraction_changed at once from TimeSensor.set_start, and the ROUTEs carry it
+// into the joints even though the scene is not live, so the "authored" pose would depend on the
+// wall clock (X_ITE phases a looping sensor by its absolute startTime). While the file loads we
+// therefore let set_start of a sensor in a scene that is not live do only its bookkeeping
+// (setRange), without the three output events; X_ITE's original code runs again afterwards.
+function loadScene(browser, fileUrl) {
+  const proto = X3D.TimeSensor.prototype;
+  const originalSetStart = proto.set_start;
+  proto.set_start = function () {
+    if (this.getLive().getValue()) return originalSetStart.call(this);
+    this.setRange(this._range[0], this._range[1], this._range[2], true);
+  };
+  const restore = () => {
+    proto.set_start = originalSetStart;
+  };
+  return loadSceneUnpatched(browser, fileUrl).finally(restore);
+}
+
+function loadSceneUnpatched(browser, fileUrl) {
+  return new Promise((resolve, reject) => {
+    const currentScene = browser.currentScene;
+    const external = browser.isExternal();
+    const fileLoader = new X3D.FileLoader(browser.getWorld());
+    browser.addLoadingObject(fileLoader);
+    fileLoader.createX3DFromURL(new X3D.MFString(fileUrl), null, (scene) => {
+      browser.removeLoadingObject(fileLoader);
+      if (!scene) return reject(new Error("Couldn't load X3D file."));
+      if (!external) scene.setExecutionContext(currentScene);
+      resolve(scene);
+    });
+  });
+}
+
 async function inspectFile(browser, file, options = {}) {
   const times = options.times ?? [];
   const result = { file, ok: false, errors: [], warnings: [], messages: [] };
@@ -446,7 +483,7 @@ async function inspectFile(browser, file, options = {}) {
   try {
     const fileUrl = /^[a-z][a-z0-9+.-]*:/i.test(file) && !/^[a-z]:[\\/]/i.test(file) ? file : url.pathToFileURL(path.resolve(file)).href;
     try {
-      scene = await browser.createX3DFromURL(new X3D.MFString(fileUrl));
+      scene = await loadScene(browser, fileUrl);
     } catch (e) {
       result.errors.push(`load failed: ${e?.message ?? e}`);
     }
@@ -454,10 +491,11 @@ async function inspectFile(browser, file, options = {}) {
     if (!scene) return result;
 
     // From here on everything runs synchronously, so no background frame can interleave: stop
-    // the clock. This continuation runs in the same job as X_ITE's setLive(true), before any
-    // frame, so what we read first is the authored pose.
+    // the clock. The scene is not live yet: no TimeSensor has run and no ROUTE has fired, so
+    // what we read first is the authored pose.
     const t0Ms = Math.round(realDateNow());
     frozenMs = t0Ms;
+    browser.advanceOnlyTime();
 
     result.ok = true;
     result.encoding = scene.getEncoding?.() ?? null;
@@ -473,6 +511,10 @@ async function inspectFile(browser, file, options = {}) {
 
     if (options.xml) result.xml = scene.toXMLString();
     if (options.vrml) result.vrml = scene.toVRMLString();
+
+    // Now let it live (as X3DBrowser.createX3DFromURL would): TimeSensors start, events flow.
+    scene.setLive(true);
+    browser[PROCESS_EVENTS]();
 
     if (times.length) {
       const sensors = collectTimeSensors(scene);
