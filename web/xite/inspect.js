@@ -67,7 +67,7 @@ async function main() {
     const r = await xite.inspectFile(browser, file, opts);
     if (!r.ok) ++failures;
     if (opts.timing) process.stderr.write(`inspect.js: ${file}: ${r.totalMs} ms\n`);
-    await write(JSON.stringify(r, null, opts.pretty ? 2 : 0) + "\n");
+    await write((opts.pretty ? xite.prettyJSON(r) : JSON.stringify(r)) + "\n");
   }
   if (opts.timing)
     process.stderr.write(`inspect.js: start-up ${tBrowser - t0} ms, ${opts.files.length} file(s) ${Date.now() - tBrowser} ms\n`);

@@ -274,24 +274,26 @@ function inspectHumanoid({ node: humanoid, parentWorld }) {
   // (plain Transforms between joints too), as X_ITE's traversal records it (§4.2).
   const skeleton = [];
   const firstByNode = new Map();
-  const visit = (node, rel, parentJointName, depth) => {
+  const visit = (node, rel, parentJointName, jointDepth, depth) => {
     if (depth > 10000) return;
     const local = localMatrixOf(node);
     const relHere = local ? rel.copy().multLeft(local) : rel;
     let jointName = parentJointName;
+    let childJointDepth = jointDepth;
     if (hasType(node, "HAnimJoint")) {
       // Row form: world = rel · hWorld (column form: hWorld · rel).
       const worldRow = relHere.copy().multRight(hWorld);
-      const rec = jointRecord(node, relHere, worldRow, { parent: parentJointName, depth });
+      const rec = jointRecord(node, relHere, worldRow, { parent: parentJointName, depth: jointDepth });
       skeleton.push(rec);
       if (!firstByNode.has(node)) firstByNode.set(node, rec);
       jointName = rec.name;
+      childJointDepth = jointDepth + 1;
     }
     const roots = protoBodyRoots(node);
     const kids = roots ?? childNodes(node);
-    for (const k of kids) visit(k, relHere, jointName, depth + 1);
+    for (const k of kids) visit(k, relHere, jointName, childJointDepth, depth + 1);
   };
-  for (const k of childNodes(humanoid)) visit(k, new X3D.Matrix4(), null, 0);
+  for (const k of childNodes(humanoid)) visit(k, new X3D.Matrix4(), null, 0, 0);
 
   const joints = [];
   const jointsField = humanoid.getField("joints");
@@ -365,15 +367,21 @@ function collectTimeSensors(scene) {
   }
   // HAnimMotion nodes own a private TimeSensor that is not in any field.
   for (const node of seen) {
-    if (hasType(node, "HAnimMotion") && node.timeSensor && hasType(node.timeSensor, "TimeSensor")) out.push(node.timeSensor);
+    if (hasType(node, "HAnimMotion") && node.timeSensor && hasType(node.timeSensor, "TimeSensor")) {
+      motionOwner.set(node.timeSensor, `HAnimMotion ${node.getName() || node.getField("name")?.getValue() || ""}`.trim());
+      out.push(node.timeSensor);
+    }
   }
   return out;
 }
+
+const motionOwner = new WeakMap();
 
 function timeSensorState(ts, t0) {
   const f = (n) => ts.getField(n).getValue();
   return {
     DEF: ts.getName() || null,
+    ownedBy: motionOwner.get(ts) ?? null,
     isActive: f("isActive"),
     loop: f("loop"),
     cycleInterval: f("cycleInterval"),
@@ -549,7 +557,14 @@ async function inspectFile(browser, file, options = {}) {
   }
 }
 
+// JSON with every array of numbers (vectors, matrix rows) on one line.
+function prettyJSON(value) {
+  const text = JSON.stringify(value, null, 2);
+  return text.replace(/\[\s*(-?[\d.eE+-]+(?:,\s*-?[\d.eE+-]+)*)\s*\]/g, (m, inner) => `[${inner.split(/,\s*/).join(", ")}]`);
+}
+
 module.exports = {
+  prettyJSON,
   createBrowser,
   disposeBrowser,
   inspectFile,
