@@ -22,3 +22,12 @@ foreach(suite parser hanim anim ik cli viewer)
   doctest_discover_tests(${suite}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                          TEST_PREFIX "${suite}: ")
 endforeach()
+
+# X_ITE web-viewer harness (web/xite, node's own test runner). Needs node and the packages that
+# scripts/setup (scripts/setup-web) installs; without them the test fails and says so.
+find_program(HANIM_NODE node)
+if(HANIM_NODE)
+  add_test(NAME "web: x_ite harness" COMMAND ${HANIM_NODE} --test web/xite/test/
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("web: x_ite harness" PROPERTIES TIMEOUT 600)
+endif()
