@@ -153,6 +153,7 @@ void XmlReader::readDocument(xmlDoc* doc) {
   if (!scene.version.empty() && !parseVersion(scene.version, major, minor))
     warning("bad-version", attrLoc("version", rootLoc),
             "unrecognised X3D version '" + scene.version + "'");
+  majorVersion_ = major;
   forwardUseAllowed_ = major > 4 || (major == 4 && minor >= 1);
 
   scopes_.emplace_back();

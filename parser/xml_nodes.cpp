@@ -2,6 +2,7 @@
 // the parent's fields by containerField, Script/shader user fields and CDATA.
 #include <cstring>
 
+#include "parser/detail/classic_compat.h"
 #include "parser/detail/xml_reader.h"
 #include "parser/value_text.h"
 
@@ -155,7 +156,13 @@ void XmlReader::readFieldAttribute(const xmlAttr* a, Node& node, SourceLoc elLoc
   } else {
     f.name.assign(an);
   }
-  const FieldInfo* fi = (node.info && !a->ns) ? node.info->findField(an) : nullptr;
+  const FieldInfo* fi = nullptr;
+  if (node.info && !a->ns) {
+    // X3D 3.x spellings that 4.0 renamed (the node table holds 4.x names).
+    std::string_view renamed = detail::currentFieldName(node.info->name, an, {false, majorVersion_});
+    fi = node.info->findField(renamed.empty() ? an : renamed);
+    if (fi && !renamed.empty()) an = fi->name;
+  }
   if (!fi || fi->name != an || isHtmlAttr(an)) {
     if (node.info && !isHtmlAttr(an) && !a->ns) {
       if (fi) {
@@ -187,7 +194,10 @@ void XmlReader::readFieldAttribute(const xmlAttr* a, Node& node, SourceLoc elLoc
     node.fields.push_back(std::move(f));
     return;
   }
-  parseValue(value, fi->type, f.value, loc, node.type, an);
+  f.name.assign(fi->name);
+  FieldType type =
+      detail::legacyFieldType(node.info->name, fi->name, {false, majorVersion_}).value_or(fi->type);
+  parseValue(value, type, f.value, loc, node.type, an);
   node.fields.push_back(std::move(f));
 }
 

@@ -98,6 +98,7 @@ class XmlReader {
   XmlSource source_;
   std::vector<XmlScope> scopes_;
   std::vector<const Node*> open_;   // nodes being built (a USE of one is a cycle)
+  int majorVersion_ = 4;            // X3D 3.x files keep some older field names/types
   bool forwardUseAllowed_ = false;  // X3D 4.1+: USE may come before its DEF (X_ITE, Mantis 1526)
   bool depthReported_ = false;
 };
