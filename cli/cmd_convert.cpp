@@ -47,8 +47,6 @@ int run(const Opts& o) {
   return ok ? kExitOk : kExitErrors;
 }
 
-}  // namespace
-
 void addConvertCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand(
@@ -61,4 +59,7 @@ void addConvertCommand(CLI::App& app, int& exitCode) {
   cmd->callback([opts, &exitCode] { exitCode = run(*opts); });
 }
 
+HANIM_REGISTER_COMMAND(20, "convert", addConvertCommand);
+
+}  // namespace
 }  // namespace hanim::cli

@@ -86,8 +86,6 @@ int run(const Opts& o) {
   return r.diagnostics.hasErrors() ? kExitErrors : kExitOk;
 }
 
-}  // namespace
-
 void addInfoCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<Opts>();
   CLI::App* cmd =
@@ -98,4 +96,7 @@ void addInfoCommand(CLI::App& app, int& exitCode) {
   cmd->callback([opts, &exitCode] { exitCode = run(*opts); });
 }
 
+HANIM_REGISTER_COMMAND(10, "info", addInfoCommand);
+
+}  // namespace
 }  // namespace hanim::cli

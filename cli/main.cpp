@@ -1,14 +1,26 @@
-// The hanim command line: one program, one subcommand per job.
+// The hanim command line: one program, one subcommand per job (cmd_*.cpp).
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <string>
 
 #include "cli/commands.h"
+
+namespace hanim::cli {
+std::vector<CommandEntry>& commandRegistry() {
+  static std::vector<CommandEntry> registry;
+  return registry;
+}
+}  // namespace hanim::cli
 
 int main(int argc, char** argv) {
   CLI::App app{"hanim: open, animate and export H-Anim humanoids"};
   app.require_subcommand(1);
   int exitCode = hanim::cli::kExitOk;
-  hanim::cli::addInfoCommand(app, exitCode);
-  hanim::cli::addConvertCommand(app, exitCode);
+  auto entries = hanim::cli::commandRegistry();
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    return a.order != b.order ? a.order < b.order : std::string(a.name) < b.name;
+  });
+  for (const auto& e : entries) e.add(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
