@@ -14,11 +14,11 @@
 namespace hanim {
 
 struct Globals {
-  std::vector<Affine> joints;      // humanoid space, per joint
-  std::vector<Affine> world;       // world space, per joint
-  std::vector<Vec3> centers;       // joint centre positions (G_j · centre_j), humanoid space
+  std::vector<Affine> joints;  // humanoid space, per joint
+  std::vector<Affine> world;   // world space, per joint
+  std::vector<Vec3> centers;   // joint centre positions (G_j · centre_j), humanoid space
   std::vector<Vec3> worldCenters;
-  std::vector<Vec3> sites;         // site origins, humanoid space, per Humanoid::sites
+  std::vector<Vec3> sites;  // site origins, humanoid space, per Humanoid::sites
   std::vector<Vec3> worldSites;
   Affine humanoidToWorld = Affine::Identity();  // enclosing · x3dTransform(pose.humanoid)
 };

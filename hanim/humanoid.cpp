@@ -13,21 +13,50 @@ using detail::readNodes;
 using parser::Node;
 using parser::NodePtr;
 
-constexpr std::string_view kJointFields[] = {
-    "name", "center", "rotation", "translation", "scale", "scaleOrientation", "llimit",
-    "ulimit", "limitOrientation", "stiffness", "skinCoordIndex", "skinCoordWeight",
-    "displacers", "children", "bboxCenter", "bboxSize", "metadata", "description", "visible",
-    "bboxDisplay"};
+constexpr std::string_view kJointFields[] = {"name",        "center",         "rotation",
+                                             "translation", "scale",          "scaleOrientation",
+                                             "llimit",      "ulimit",         "limitOrientation",
+                                             "stiffness",   "skinCoordIndex", "skinCoordWeight",
+                                             "displacers",  "children",       "bboxCenter",
+                                             "bboxSize",    "metadata",       "description",
+                                             "visible",     "bboxDisplay"};
 constexpr std::string_view kSegmentFields[] = {
-    "name", "mass", "centerOfMass", "momentsOfInertia", "coord", "displacers", "children",
-    "bboxCenter", "bboxSize", "metadata", "description", "visible", "bboxDisplay"};
-constexpr std::string_view kHumanoidFields[] = {
-    "name", "version", "info", "loa", "skeletalConfiguration", "translation", "rotation",
-    "scale", "scaleOrientation", "center", "skeleton", "humanoidBody", "joints", "segments",
-    "sites", "viewpoints", "skin", "skinCoord", "skinNormal", "skinBindingCoords",
-    "skinBindingNormals", "jointBindingPositions", "jointBindingRotations",
-    "jointBindingScales", "children", "motions", "motionsEnabled", "bboxCenter", "bboxSize", "metadata",
-    "description", "visible", "bboxDisplay"};
+    "name",        "mass",     "centerOfMass", "momentsOfInertia", "coord",
+    "displacers",  "children", "bboxCenter",   "bboxSize",         "metadata",
+    "description", "visible",  "bboxDisplay"};
+constexpr std::string_view kHumanoidFields[] = {"name",
+                                                "version",
+                                                "info",
+                                                "loa",
+                                                "skeletalConfiguration",
+                                                "translation",
+                                                "rotation",
+                                                "scale",
+                                                "scaleOrientation",
+                                                "center",
+                                                "skeleton",
+                                                "humanoidBody",
+                                                "joints",
+                                                "segments",
+                                                "sites",
+                                                "viewpoints",
+                                                "skin",
+                                                "skinCoord",
+                                                "skinNormal",
+                                                "skinBindingCoords",
+                                                "skinBindingNormals",
+                                                "jointBindingPositions",
+                                                "jointBindingRotations",
+                                                "jointBindingScales",
+                                                "children",
+                                                "motions",
+                                                "motionsEnabled",
+                                                "bboxCenter",
+                                                "bboxSize",
+                                                "metadata",
+                                                "description",
+                                                "visible",
+                                                "bboxDisplay"};
 
 // Fields of grouping nodes that hold children (X3D and the VRML97 spellings).
 constexpr std::string_view kChildFields[] = {"children", "choice", "level"};
@@ -113,15 +142,25 @@ class Builder {
   void visit(const NodePtr& node, int joint, const Affine& offset, bool hasOffset, int segment) {
     const Node& n = *node;
     switch (hanimKind(n)) {
-      case HAnimKind::Joint: addJoint(node, joint, offset, hasOffset); return;
-      case HAnimKind::Segment: addSegment(node, joint, offset); return;
-      case HAnimKind::Site: addSite(node, joint, segment, offset); return;
-      case HAnimKind::Displacer: addDisplacer(node, joint, segment); return;
-      case HAnimKind::Humanoid:
-        warn("nested-humanoid", n, "a humanoid inside humanoid " + label(*h_.origin.node) +
-                                       " is not part of its skeleton");
+      case HAnimKind::Joint:
+        addJoint(node, joint, offset, hasOffset);
         return;
-      case HAnimKind::None: break;
+      case HAnimKind::Segment:
+        addSegment(node, joint, offset);
+        return;
+      case HAnimKind::Site:
+        addSite(node, joint, segment, offset);
+        return;
+      case HAnimKind::Displacer:
+        addDisplacer(node, joint, segment);
+        return;
+      case HAnimKind::Humanoid:
+        warn("nested-humanoid", n,
+             "a humanoid inside humanoid " + label(*h_.origin.node) +
+                 " is not part of its skeleton");
+        return;
+      case HAnimKind::None:
+        break;
     }
     if (isTransform(n)) {
       Affine m = offset * x3dTransform(detail::readTransformFields(n));
@@ -135,8 +174,9 @@ class Builder {
     const Node& n = *node;
     if (auto it = jointIndex_.find(&n); it != jointIndex_.end()) {
       diags_.error("joint-reused", file_, n.loc,
-                   "joint " + label(n) + " is reached twice (USE) in the skeleton; the second "
-                   "occurrence is ignored");
+                   "joint " + label(n) +
+                       " is reached twice (USE) in the skeleton; the second "
+                       "occurrence is ignored");
       return it->second;
     }
     const int index = h_.jointCount();
@@ -162,7 +202,8 @@ class Builder {
       if (!fresh)
         warn("duplicate-joint-name", n,
              "joint name '" + j.name + "' is also used by an earlier joint" +
-                 (h_.joints[it->second].def.empty() ? "" : " (DEF " + h_.joints[it->second].def + ")"));
+                 (h_.joints[it->second].def.empty() ? ""
+                                                    : " (DEF " + h_.joints[it->second].def + ")"));
     }
     h_.parents.push_back(parent);
     h_.centers.push_back(j.rest.center);
@@ -228,8 +269,10 @@ class Builder {
     d.weight = detail::readNumber(n, "weight", 0);
     d.origin = {node, n.loc};
     h_.displacers.push_back(std::move(d));
-    if (segment >= 0) h_.segments[segment].displacers.push_back(index);
-    else if (joint >= 0) h_.joints[joint].displacers.push_back(index);
+    if (segment >= 0)
+      h_.segments[segment].displacers.push_back(index);
+    else if (joint >= 0)
+      h_.joints[joint].displacers.push_back(index);
   }
 
   // The `joints` field: indices in its order; joints it lists outside the skeleton become
@@ -271,8 +314,10 @@ class Builder {
       if (hanimKind(*c) != kind || seen_.count(c.get())) continue;
       warn(std::string(field == "segments" ? "segment" : "site") + "-outside-skeleton", *c,
            label(*c) + " is listed in " + std::string(field) + " but not in the skeleton");
-      if (kind == HAnimKind::Segment) addSegment(c, -1, Affine::Identity());
-      else addSite(c, -1, -1, Affine::Identity());
+      if (kind == HAnimKind::Segment)
+        addSegment(c, -1, Affine::Identity());
+      else
+        addSite(c, -1, -1, Affine::Identity());
     }
   }
 
@@ -324,7 +369,8 @@ Result<std::vector<Humanoid>> buildHumanoids(const parser::Scene& scene) {
   Result<std::vector<Humanoid>> r;
   std::vector<std::pair<NodePtr, Affine>> found;
   std::unordered_set<const Node*> seen;
-  for (const NodePtr& root : scene.rootNodes()) findHumanoids(root, Affine::Identity(), seen, found);
+  for (const NodePtr& root : scene.rootNodes())
+    findHumanoids(root, Affine::Identity(), seen, found);
   if (found.empty())
     r.diagnostics.warning("no-humanoid", scene.sourcePath, {}, "the scene has no humanoid");
   for (const auto& [node, m] : found) {

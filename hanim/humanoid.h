@@ -32,16 +32,16 @@ struct Origin {
 };
 
 struct Joint {
-  std::string name;          // the `name` field as written (may be empty: OpenHRP)
-  std::string def;           // DEF name, empty if none
-  std::string standardName;  // 2019 name from name or DEF (name_mapping.h); empty if none
-  TransformFields rest;      // center, rotation, translation, scale, scaleOrientation
+  std::string name;                    // the `name` field as written (may be empty: OpenHRP)
+  std::string def;                     // DEF name, empty if none
+  std::string standardName;            // 2019 name from name or DEF (name_mapping.h); empty if none
+  TransformFields rest;                // center, rotation, translation, scale, scaleOrientation
   std::vector<double> llimit, ulimit;  // radians, X Y Z; empty = unconstrained
   Quat limitOrientation = Quat::Identity();
-  std::vector<double> stiffness;       // default 0 0 0
+  std::vector<double> stiffness;  // default 0 0 0
   std::vector<std::int32_t> skinCoordIndex;
   std::vector<double> skinCoordWeight;
-  std::vector<int> displacers;         // indices into Humanoid::displacers
+  std::vector<int> displacers;  // indices into Humanoid::displacers
   // Fields this builder does not interpret (OpenHRP jointType, jointAxis, jointId, ...), with
   // the PROTO default when the instance does not give them.
   std::vector<parser::Field> extraFields;
@@ -50,7 +50,7 @@ struct Joint {
 
 struct Segment {
   std::string name, def, standardName;
-  int joint = -1;   // owning joint; -1 when the segment is only listed, not in the tree
+  int joint = -1;  // owning joint; -1 when the segment is only listed, not in the tree
   Affine offset = Affine::Identity();  // plain Transforms between the joint and the segment
   double mass = 0;
   Vec3 centerOfMass = Vec3::Zero();
@@ -62,8 +62,8 @@ struct Segment {
 
 struct Site {
   std::string name, def, standardName;
-  int joint = -1;    // the joint it moves with; -1 = relative to the humanoid
-  int segment = -1;  // the segment it sits in, if any
+  int joint = -1;                      // the joint it moves with; -1 = relative to the humanoid
+  int segment = -1;                    // the segment it sits in, if any
   Affine offset = Affine::Identity();  // plain Transforms between the joint and the site
   TransformFields local;               // the site's own transform fields
   bool viewpoint = false;              // from the Humanoid's `viewpoints` field
@@ -83,14 +83,14 @@ struct Humanoid {
   std::string name, def, version, skeletalConfiguration = "BASIC";
   int loa = -1;
   std::vector<std::string> info;
-  TransformFields transform;  // the Humanoid's own translation/rotation/scale/center
+  TransformFields transform;              // the Humanoid's own translation/rotation/scale/center
   Affine enclosing = Affine::Identity();  // Transforms from the scene root to the Humanoid
   Origin origin;
 
   // The joint tree, depth first, parents before children.
   std::vector<int> parents;  // -1 for roots
   std::vector<Joint> joints;
-  std::vector<Affine> offsets;        // per joint: fixed Transforms between parent and joint
+  std::vector<Affine> offsets;          // per joint: fixed Transforms between parent and joint
   std::vector<std::uint8_t> hasOffset;  // offsets[i] is not the identity
   // Copies of joints[i].rest.center / scaleOrientation, contiguous for forward kinematics.
   std::vector<Vec3> centers;

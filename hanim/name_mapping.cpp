@@ -12,10 +12,10 @@ namespace {
 
 // ---- The course skeleton's French names (seed-summary.md §1). Extend here. ----
 struct CourseName {
-  std::string_view word;   // folded (foldCourseName) base word
-  int number;              // 0 = not numbered; else VERTEBRE n
-  std::string_view left;   // joint for G. (or the joint when unsided)
-  std::string_view right;  // joint for D.; empty when unsided
+  std::string_view word;                       // folded (foldCourseName) base word
+  int number;                                  // 0 = not numbered; else VERTEBRE n
+  std::string_view left;                       // joint for G. (or the joint when unsided)
+  std::string_view right;                      // joint for D.; empty when unsided
   std::string_view relatedLeft, relatedRight;  // CourseNonStandard: joint at the same centre
 };
 
@@ -197,7 +197,7 @@ std::string foldCourseName(std::string_view s) {
   };
   // Base letter of the accented Latin-1 range U+00C0..U+00FF (as lower case), 0 = drop.
   static constexpr char kLatin1[] =
-      "aaaaaaaceeeeiiiidnooooo\0ouuuuyts"  // U+00C0..U+00DF
+      "aaaaaaaceeeeiiiidnooooo\0ouuuuyts"   // U+00C0..U+00DF
       "aaaaaaaceeeeiiiidnooooo\0ouuuuyty";  // U+00E0..U+00FF
   for (std::size_t i = 0; i < s.size(); ++i) {
     auto c = static_cast<unsigned char>(s[i]);

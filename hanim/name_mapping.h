@@ -32,7 +32,7 @@ enum class NameMatchKind : std::uint8_t {
 struct NameMatch {
   std::string_view standard;  // the 2019 name; empty when none
   NameMatchKind kind = NameMatchKind::None;
-  std::string_view related;   // CourseNonStandard: the standard joint sharing its centre
+  std::string_view related;  // CourseNonStandard: the standard joint sharing its centre
   bool found() const { return !standard.empty(); }
 };
 

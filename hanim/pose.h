@@ -14,7 +14,7 @@ struct Pose {
   std::vector<Vec3> translation;
   std::vector<Quat> rotation;  // unit quaternions
   std::vector<Vec3> scale;
-  TransformFields humanoid;    // the Humanoid node's translation/rotation/scale/... fields
+  TransformFields humanoid;  // the Humanoid node's translation/rotation/scale/... fields
 
   int jointCount() const { return static_cast<int>(rotation.size()); }
 };

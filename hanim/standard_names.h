@@ -19,11 +19,11 @@ inline constexpr int kMaxLoa = 4;
 
 struct StandardJoint {
   std::string_view name;
-  int minLoa;                   // lowest LOA the joint belongs to (0 for humanoid_root)
+  int minLoa;                          // lowest LOA the joint belongs to (0 for humanoid_root)
   std::array<std::int16_t, 5> parent;  // index of the parent joint at LOA 0..4, -1 if none
-  std::int16_t segment;         // index into standardSegments()
+  std::int16_t segment;                // index into standardSegments()
   std::span<const std::string_view> aliases;  // pre-2019 names (X3DUOM aliases)
-  bool hasCenter;               // the standard suggests a centre (metres, default pose)
+  bool hasCenter;  // the standard suggests a centre (metres, default pose)
   std::array<double, 3> center;
 };
 

@@ -101,8 +101,7 @@ TransformFields readTransformFields(const Node& n) {
   return f;
 }
 
-std::vector<parser::Field> extraFields(const Node& n,
-                                       std::span<const std::string_view> known) {
+std::vector<parser::Field> extraFields(const Node& n, std::span<const std::string_view> known) {
   auto isKnown = [&](std::string_view name) {
     return std::find(known.begin(), known.end(), name) != known.end();
   };
