@@ -195,6 +195,8 @@ def x3d_joint(sk, i, depth, out, skin=None):
     if skin is not None and i in skin:
         idx, w = skin[i]
         attrs += " skinCoordIndex='%s' skinCoordWeight='%s'" % (" ".join(map(str, idx)), fmt(w))
+    if j["parent"] < 0:
+        attrs += " containerField='skeleton'"
     out.append("%s<HAnimJoint %s>\n" % (ind, attrs))
     seg = j["segment"]
     if skin is None:
