@@ -1,0 +1,44 @@
+// Damped least squares with adaptive damping, one priority level of the cascade. Dls stacks
+// every task into one level and clamps after the step; prioritized.cpp runs several levels.
+#include <algorithm>
+#include <cmath>
+
+#include "ik/detail/kinematics.h"
+
+namespace hanim::ik::detail {
+
+namespace {
+// Nakamura & Hanafusa / Chiaverini's rule, applied per singular direction: directions with
+// σ ≥ ε are not damped, below ε the damping grows smoothly to λmax at σ = 0.
+double damping2(double sigma2, const SolveOptions& o) {
+  const double eps2 = o.dampingEpsilon * o.dampingEpsilon;
+  if (sigma2 >= eps2) return 0;
+  return o.dampingMax * o.dampingMax * (1 - sigma2 / eps2);
+}
+}  // namespace
+
+// step += jhᵀ (jh jhᵀ + Λ)⁻¹ r; with `project`, projector −= jh⁺ jh (undamped, truncated).
+void solveLevel(IkLevel& lv, Eigen::MatrixXd& projector, Eigen::VectorXd& step,
+                const SolveOptions& options, bool project) {
+  lv.a.noalias() = lv.jh * lv.jh.transpose();
+  lv.eigen.compute(lv.a);
+  const Eigen::VectorXd& mu = lv.eigen.eigenvalues();
+  const Eigen::MatrixXd& u = lv.eigen.eigenvectors();
+  const double muMax = std::max(mu.maxCoeff(), 0.0);
+  const double tol = 1e-12 * std::max(1.0, muMax);
+  lv.tmp.noalias() = u.transpose() * lv.r;
+  for (Eigen::Index i = 0; i < mu.size(); ++i) {
+    const double s2 = std::max(mu[i], 0.0);
+    const double den = s2 + damping2(s2, options);
+    lv.tmp[i] = den > tol ? lv.tmp[i] / den : 0;
+  }
+  lv.tmp2.noalias() = u * lv.tmp;
+  step.noalias() += lv.jh.transpose() * lv.tmp2;
+  if (!project) return;
+  lv.b.noalias() = u.transpose() * lv.jh;
+  for (Eigen::Index i = 0; i < mu.size(); ++i)
+    lv.b.row(i) *= mu[i] > tol ? 1 / std::sqrt(mu[i]) : 0.0;
+  projector.noalias() -= lv.b.transpose() * lv.b;
+}
+
+}  // namespace hanim::ik::detail

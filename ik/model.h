@@ -1,0 +1,67 @@
+// The model/data split of inverse kinematics (as Pinocchio): IkModel is constant (which DOFs,
+// their limits, the tree ranges), IkData is the mutable state and every scratch buffer a solve
+// needs, allocated when the model or the task list changes size, never per iteration.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <vector>
+
+#include "hanim/humanoid.h"
+#include "hanim/pose.h"
+#include "ik/dofs.h"
+
+namespace hanim::ik {
+
+struct IkModel {
+  const Humanoid* humanoid = nullptr;  // not owned; must outlive the model
+  DofSet dofs;
+  std::vector<int> subtreeEnd;  // subtreeEnds(*humanoid)
+  // True when DOF d moves joint j's frame (d's joint is j or an ancestor of j).
+  bool moves(int dof, int joint) const {
+    const int dj = dofs.dofs[static_cast<std::size_t>(dof)].joint;
+    return joint >= dj && joint < subtreeEnd[static_cast<std::size_t>(dj)];
+  }
+};
+
+IkModel makeIkModel(const Humanoid& h, const DofOptions& options = {});
+
+// Scratch for one priority level of the damped / prioritized solvers.
+struct IkLevel {
+  int firstRow = 0, rows = 0;
+  Eigen::MatrixXd jh;      // rows × n: J · P (the projected Jacobian)
+  Eigen::MatrixXd a;       // rows × rows: jh · jhᵀ
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen;  // of a: σ² and the left vectors
+  Eigen::VectorXd r, tmp, tmp2;  // rows
+  Eigen::MatrixXd b;             // rows × n: Uᵀ·jh scaled (projector update)
+};
+
+struct IkData {
+  Pose pose;               // the working pose; the solution after solve()
+  Eigen::VectorXd q;       // per DOF: Euler angle or translation value (Ball DOFs: 0)
+  std::vector<Vec3> euler;  // per DofSet::joints slot: the three Euler angles (locked kept)
+  // Forward kinematics of the working pose.
+  std::vector<Affine> joints;  // humanoid space
+  Affine toWorld = Affine::Identity();
+  // Per DOF, world space: rotation axis (unit) or translation direction, and the point the
+  // axis goes through (the joint centre).
+  std::vector<Vec3> axis, origin;
+  // Per task: current effector position / orientation (world).
+  std::vector<Vec3> effPosition;
+  std::vector<Quat> effOrientation;
+  // Stacked task system: J (rows × n, stiffness gains folded in), error e (rows).
+  Eigen::MatrixXd jacobian;
+  Eigen::VectorXd error, step, fixedStep;
+  Eigen::MatrixXd projector;  // n × n
+  std::vector<std::uint8_t> active;
+  std::vector<int> taskRow, taskOrder;  // per task: first row; tasks sorted by priority
+  std::vector<IkLevel> levels;
+};
+
+IkData makeIkData(const IkModel& model);
+// Sets the start pose (warm start: solve() starts from whatever IkData holds). Euler angles are
+// read back from the rotations and free angles clamped into their limits, so the solver starts
+// from a legal pose. False when the pose does not match the humanoid.
+bool setPose(const IkModel& model, const Pose& pose, IkData& data);
+
+}  // namespace hanim::ik

@@ -1,0 +1,241 @@
+// The solver driver: validation, workspace sizing, the iteration loop and the status.
+#include "ik/solve.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "ik/detail/kinematics.h"
+
+namespace hanim::ik {
+
+std::string_view methodName(Method m) {
+  switch (m) {
+    case Method::Moment:
+      return "moment";
+    case Method::Ccd:
+      return "ccd";
+    case Method::Transpose:
+      return "transpose";
+    case Method::Dls:
+      return "dls";
+    case Method::Prioritized:
+      return "prioritized";
+  }
+  return "?";
+}
+
+std::optional<Method> parseMethod(std::string_view name) {
+  for (Method m : {Method::Moment, Method::Ccd, Method::Transpose, Method::Dls,
+                   Method::Prioritized})
+    if (name == methodName(m)) return m;
+  if (name == "jt" || name == "jacobian-transpose") return Method::Transpose;
+  if (name == "pik" || name == "priority") return Method::Prioritized;
+  if (name == "damped-least-squares") return Method::Dls;
+  return std::nullopt;
+}
+
+int defaultIterations(Method m) {
+  switch (m) {
+    case Method::Moment:
+      return 20000;
+    case Method::Ccd:
+      return 1000;
+    case Method::Transpose:
+      return 5000;
+    case Method::Dls:
+    case Method::Prioritized:
+      return 500;
+  }
+  return 500;
+}
+
+std::string_view statusName(IkStatus s) {
+  switch (s) {
+    case IkStatus::Reached:
+      return "reached";
+    case IkStatus::Degraded:
+      return "degraded";
+    case IkStatus::Unreachable:
+      return "unreachable";
+    case IkStatus::InvalidInput:
+      return "invalid-input";
+  }
+  return "?";
+}
+
+namespace {
+
+bool finite(const Vec3& v) { return v.allFinite(); }
+
+std::string validate(const IkModel& model, std::span<const Task> tasks, const IkData& data,
+                     const SolveOptions& o) {
+  if (!model.humanoid) return "the model has no humanoid";
+  const Humanoid& h = *model.humanoid;
+  const int n = h.jointCount();
+  if (data.pose.jointCount() != n || static_cast<int>(data.joints.size()) != n ||
+      data.q.size() != model.dofs.size() ||
+      data.euler.size() != model.dofs.joints.size())
+    return "the IK data does not match the model (makeIkData)";
+  const bool positionOnly = o.method == Method::Moment || o.method == Method::Ccd;
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    const Task& task = tasks[t];
+    const std::string which = "task " + std::to_string(t + 1);
+    if (!(task.weight > 0) || !std::isfinite(task.weight)) return which + ": weight must be > 0";
+    if (task.kind == TaskKind::Posture) {
+      if (static_cast<int>(task.postureRotations.size()) != n ||
+          static_cast<int>(task.postureTranslations.size()) != n)
+        return which + ": the posture does not match the humanoid";
+      if (positionOnly)
+        return which + ": method " + std::string(methodName(o.method)) +
+               " takes position tasks only";
+      continue;
+    }
+    if (task.effector.joint >= n || task.effector.joint < -1)
+      return which + ": no such effector joint";
+    if (!finite(task.effector.localPoint)) return which + ": non-finite effector point";
+    if (task.kind != TaskKind::Orientation && !finite(task.targetPosition))
+      return which + ": non-finite target position";
+    if (task.kind != TaskKind::Position) {
+      if (!task.targetOrientation.coeffs().allFinite() ||
+          task.targetOrientation.norm() < 1e-9)
+        return which + ": invalid target orientation";
+      if (positionOnly)
+        return which + ": method " + std::string(methodName(o.method)) +
+               " takes position tasks only";
+    }
+  }
+  if (!(o.positionTolerance > 0) || !(o.orientationTolerance > 0) || !(o.maxAngleStep > 0) ||
+      !(o.maxPositionStep > 0))
+    return "tolerances and step caps must be > 0";
+  return {};
+}
+
+// Rows in priority order; levels of equal priority (one level for the non-prioritized methods).
+void prepare(const IkModel& model, std::span<const Task> tasks, IkData& data, bool levelled) {
+  const auto nt = tasks.size();
+  data.effPosition.resize(nt);
+  data.effOrientation.resize(nt);
+  data.taskRow.resize(nt);
+  data.taskOrder.resize(nt);
+  std::iota(data.taskOrder.begin(), data.taskOrder.end(), 0);
+  std::stable_sort(data.taskOrder.begin(), data.taskOrder.end(),
+                   [&](int a, int b) { return tasks[a].priority < tasks[b].priority; });
+  const int n = model.dofs.size();
+  int row = 0, levelCount = 0;
+  std::vector<std::pair<int, int>> levels;  // (firstRow, rows); small, once per solve
+  for (std::size_t i = 0; i < nt; ++i) {
+    const int t = data.taskOrder[i];
+    if (i == 0 || (levelled && tasks[t].priority != tasks[data.taskOrder[i - 1]].priority)) {
+      levels.push_back({row, 0});
+      ++levelCount;
+    }
+    data.taskRow[t] = row;
+    const int r = detail::taskRows(model, tasks[t]);
+    row += r;
+    levels.back().second += r;
+  }
+  if (data.jacobian.rows() != row || data.jacobian.cols() != n) data.jacobian.resize(row, n);
+  if (data.error.size() != row) data.error.resize(row);
+  data.levels.resize(static_cast<std::size_t>(levelCount));
+  for (int l = 0; l < levelCount; ++l) {
+    IkLevel& lv = data.levels[l];
+    lv.firstRow = levels[l].first;
+    if (lv.rows != levels[l].second || lv.jh.cols() != n) {
+      lv.rows = levels[l].second;
+      lv.jh.resize(lv.rows, n);
+      lv.a.resize(lv.rows, lv.rows);
+      lv.eigen = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(lv.rows);
+      lv.r.resize(lv.rows);
+      lv.tmp.resize(lv.rows);
+      lv.tmp2.resize(lv.rows);
+      lv.b.resize(lv.rows, n);
+    }
+  }
+}
+
+IkStatus statusOf(std::span<const Task> tasks, const std::vector<TaskResidual>& res) {
+  if (tasks.empty()) return IkStatus::Reached;
+  int top = tasks[0].priority;
+  for (const Task& t : tasks) top = std::min(top, t.priority);
+  bool all = true, first = true;
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    if (res[t].reached) continue;
+    all = false;
+    if (tasks[t].priority == top) first = false;
+  }
+  return all ? IkStatus::Reached : first ? IkStatus::Degraded : IkStatus::Unreachable;
+}
+
+}  // namespace
+
+IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
+               const SolveOptions& options) {
+  IkResult result;
+  result.message = validate(model, tasks, data, options);
+  if (!result.message.empty()) return result;
+  const Method method = options.method;
+  prepare(model, tasks, data, method == Method::Prioritized);
+  result.residuals.resize(tasks.size());
+  const int maxIterations =
+      options.maxIterations > 0 ? options.maxIterations : defaultIterations(method);
+  bool hasPosture = false;
+  for (const Task& t : tasks) hasPosture |= t.kind == TaskKind::Posture;
+
+  detail::updateKinematics(model, tasks, data);
+  const double momentGain =
+      method == Method::Moment
+          ? options.momentGain / std::pow(detail::momentLength(model, tasks, data), 2)
+          : 0;
+  // Stall detection over a window of total-error values (a ring, sized once).
+  const int window = std::max(1, options.stallWindow);
+  std::vector<double> history(static_cast<std::size_t>(window), 0.0);
+  int it = 0;
+  for (;; ++it) {
+    const double total = detail::computeResiduals(model, tasks, data, options, result.residuals);
+    bool hardReached = true;
+    for (const TaskResidual& r : result.residuals) hardReached &= r.reached;
+    const double old = history[static_cast<std::size_t>(it % window)];
+    const bool stalled = it >= window && old - total <= options.stallTolerance * (1 + old);
+    history[static_cast<std::size_t>(it % window)] = total;
+    if ((hardReached && (!hasPosture || stalled)) || stalled || it >= maxIterations) break;
+    switch (method) {
+      case Method::Moment:
+        detail::momentSweep(model, tasks, data, momentGain);
+        break;
+      case Method::Ccd:
+        detail::ccdSweep(model, tasks, data);
+        break;
+      case Method::Transpose:
+        detail::buildSystem(model, tasks, data, options);
+        detail::transposeStep(model, data);
+        detail::applyStep(model, data, data.step, options);
+        break;
+      case Method::Dls:
+      case Method::Prioritized:
+        detail::buildSystem(model, tasks, data, options);
+        detail::cascadeStep(model, tasks, data, options, method == Method::Prioritized);
+        detail::applyStep(model, data, data.step, options);
+        break;
+    }
+    detail::updateKinematics(model, tasks, data);
+  }
+  result.iterations = it;
+  result.status = statusOf(tasks, result.residuals);
+  return result;
+}
+
+IkResult solve(const IkModel& model, std::span<const Task> tasks, Pose& pose,
+               const SolveOptions& options) {
+  IkData data = makeIkData(model);
+  if (!setPose(model, pose, data)) {
+    IkResult r;
+    r.message = "the pose does not match the humanoid";
+    return r;
+  }
+  IkResult r = solve(model, tasks, data, options);
+  if (r.status != IkStatus::InvalidInput) pose = data.pose;
+  return r;
+}
+
+}  // namespace hanim::ik

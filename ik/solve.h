@@ -1,0 +1,85 @@
+// Inverse kinematics solvers, one entry point: solve(model, tasks, data, options). Methods:
+//   Moment      the course's moment method: per DOF, nearest the end point first, the moment
+//               (a × (p − c)) · F (a the world axis, c the joint centre, F = target − p) times
+//               the reducer k, added to the angle; the end point follows each change; sweeps
+//               repeat until close enough. k is dimensionless: it is applied as k / L², L the
+//               largest distance from a moving joint to its effector at the start, so the
+//               same k works in metres or centimetres (the course's k = 0.01 assumed lengths
+//               in units of the limb). Position tasks only; priorities ignored (summed).
+//   Ccd         cyclic coordinate descent: per DOF, nearest the end first, the angle that best
+//               aligns (weighted least squares) the effectors with their targets about that
+//               axis. Position tasks only; priorities ignored.
+//   Transpose   Jacobian transpose, dq = α Jᵀe with Buss's α = ⟨e, JJᵀe⟩ / |JJᵀe|². All tasks
+//               stacked by weight; priorities ignored.
+//   Dls         damped least squares, dq = Jᵀ(JJᵀ + λ²I)⁻¹e, λ adaptive (Nakamura &
+//               Hanafusa / Chiaverini): λ² = λmax² (1 − (σmin/ε)²) when σmin < ε, else 0.
+//               All tasks stacked by weight; limits by clamping after the step.
+//   Prioritized Baerlocher & Boulic: level k solved with a damped pseudo-inverse of J_k P_{k−1}
+//               on the error left by levels 1..k−1, P_k = P_{k−1} − (J_k P_{k−1})⁺(J_k P_{k−1});
+//               DOFs whose step would cross a limit are clamped to it, dropped from the
+//               active set, and the whole cascade is solved again.
+// Every method: stiffness scales each DOF's step by (1 − stiffness); every DOF ends within its
+// limits; steps are capped (maxPositionStep, maxAngleStep) so the linearisation holds.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "ik/model.h"
+#include "ik/task.h"
+
+namespace hanim::ik {
+
+enum class Method : std::uint8_t { Moment, Ccd, Transpose, Dls, Prioritized };
+std::string_view methodName(Method m);  // "moment", "ccd", "transpose", "dls", "prioritized"
+std::optional<Method> parseMethod(std::string_view name);  // the names above (+ "jt", "pik")
+
+struct SolveOptions {
+  Method method = Method::Prioritized;
+  int maxIterations = 0;            // 0 = the method's default (see defaultIterations)
+  double positionTolerance = 1e-4;  // metres: a position task is reached within this
+  double orientationTolerance = 1e-3;  // radians
+  double momentGain = 0.01;            // the course's reducer k (Moment)
+  double maxPositionStep = 0.1;        // metres of task error taken per iteration
+  double maxAngleStep = 0.3;           // radians, per task error and per DOF step
+  double dampingMax = 0.05;            // λmax (Dls, Prioritized)
+  double dampingEpsilon = 0.05;        // ε: singular values below it get damped
+  // Stop early when the total error improves by less than this (relative) over `stallWindow`
+  // iterations (a local minimum or an unreachable target).
+  double stallTolerance = 1e-9;
+  int stallWindow = 20;
+};
+int defaultIterations(Method m);
+
+enum class IkStatus : std::uint8_t {
+  Reached,       // every task within tolerance
+  Degraded,      // the first-priority tasks are, some lower ones are not
+  Unreachable,   // some first-priority task is not
+  InvalidInput,  // bad effector, non-finite target, mismatched pose, unsupported task
+};
+std::string_view statusName(IkStatus s);  // "reached", "degraded", "unreachable", "invalid-input"
+
+struct TaskResidual {
+  double position = 0;  // metres (Position, Frame)
+  double angle = 0;     // radians (Orientation, Frame); Posture: |θ − θpref| over all DOFs
+  bool reached = false;  // within tolerance (Posture tasks always count as reached)
+};
+
+struct IkResult {
+  IkStatus status = IkStatus::InvalidInput;
+  std::vector<TaskResidual> residuals;  // per task, in the order given
+  int iterations = 0;
+  std::string message;  // why, for InvalidInput
+};
+
+// Solves from the pose in `data` (setPose, or the previous solve: warm start); the solution is
+// left in data.pose.
+IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
+               const SolveOptions& options = {});
+// Convenience: set `pose`, solve, write the solution back to `pose`.
+IkResult solve(const IkModel& model, std::span<const Task> tasks, Pose& pose,
+               const SolveOptions& options = {});
+
+}  // namespace hanim::ik
