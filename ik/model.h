@@ -54,8 +54,14 @@ struct IkData {
   Eigen::VectorXd error, step, fixedStep;
   Eigen::MatrixXd projector;  // n × n
   std::vector<std::uint8_t> active;
-  std::vector<int> taskRow, taskOrder;  // per task: first row; tasks sorted by priority
+  std::vector<int> taskRow, taskLevel, taskOrder;  // per task: first row, level; sorted order
   std::vector<IkLevel> levels;
+  // The state before the last step (a rejected step is undone).
+  Eigen::VectorXd backupQ;
+  std::vector<Vec3> backupEuler;
+  std::vector<Quat> backupRotation;
+  std::vector<Vec3> backupTranslation;
+  std::vector<double> levelError, backupLevelError;  // per level: weighted error sum
 };
 
 IkData makeIkData(const IkModel& model);

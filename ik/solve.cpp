@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "ik/detail/kinematics.h"
@@ -117,6 +118,7 @@ void prepare(const IkModel& model, std::span<const Task> tasks, IkData& data, bo
   data.effPosition.resize(nt);
   data.effOrientation.resize(nt);
   data.taskRow.resize(nt);
+  data.taskLevel.resize(nt);
   data.taskOrder.resize(nt);
   std::iota(data.taskOrder.begin(), data.taskOrder.end(), 0);
   std::stable_sort(data.taskOrder.begin(), data.taskOrder.end(),
@@ -131,6 +133,7 @@ void prepare(const IkModel& model, std::span<const Task> tasks, IkData& data, bo
       ++levelCount;
     }
     data.taskRow[t] = row;
+    data.taskLevel[t] = static_cast<int>(levels.size()) - 1;
     const int r = detail::taskRows(model, tasks[t]);
     row += r;
     levels.back().second += r;
@@ -167,6 +170,26 @@ IkStatus statusOf(std::span<const Task> tasks, const std::vector<TaskResidual>& 
   return all ? IkStatus::Reached : first ? IkStatus::Degraded : IkStatus::Unreachable;
 }
 
+// Per level: the weighted error sum of its tasks.
+std::vector<double>& levelErrors(std::span<const Task> tasks, const IkData& data,
+                                 const std::vector<TaskResidual>& res, std::vector<double>& out) {
+  std::fill(out.begin(), out.end(), 0.0);
+  for (std::size_t t = 0; t < tasks.size(); ++t)
+    out[static_cast<std::size_t>(data.taskLevel[t])] +=
+        tasks[t].weight * (res[t].position + res[t].angle);
+  return out;
+}
+
+// Lexicographic, highest priority first: worse when the first level that changed by more than
+// noise got worse.
+bool worse(const std::vector<double>& now, const std::vector<double>& before) {
+  for (std::size_t l = 0; l < now.size(); ++l) {
+    if (now[l] > before[l] + 1e-12) return true;
+    if (now[l] < before[l] - 1e-12) return false;
+  }
+  return false;
+}
+
 }  // namespace
 
 IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
@@ -190,15 +213,43 @@ IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
   // Stall detection over a window of total-error values (a ring, sized once).
   const int window = std::max(1, options.stallWindow);
   std::vector<double> history(static_cast<std::size_t>(window), 0.0);
+  // A simple trust region for the Jacobian methods: a step that increases the total error is
+  // undone and the next one halved (the jitter of damped steps near a singularity, overshoot
+  // of the transpose); accepted steps let it grow back.
+  const bool jacobianMethod = method != Method::Moment && method != Method::Ccd;
+  double stepScale = 1;
+  data.levelError.resize(data.levels.size());
+  data.backupLevelError.resize(data.levels.size());
   int it = 0;
   for (;; ++it) {
-    const double total = detail::computeResiduals(model, tasks, data, options, result.residuals);
+    double total = detail::computeResiduals(model, tasks, data, options, result.residuals);
+    if (jacobianMethod && it > 0) {
+      if (worse(levelErrors(tasks, data, result.residuals, data.levelError), data.backupLevelError)) {
+        data.q = data.backupQ;
+        data.euler = data.backupEuler;
+        data.pose.rotation = data.backupRotation;
+        data.pose.translation = data.backupTranslation;
+        detail::updateKinematics(model, tasks, data);
+        total = detail::computeResiduals(model, tasks, data, options, result.residuals);
+        levelErrors(tasks, data, result.residuals, data.levelError);
+        stepScale *= 0.5;
+      } else {
+        stepScale = std::min(1.0, stepScale * 1.5);
+      }
+    }
     bool hardReached = true;
     for (const TaskResidual& r : result.residuals) hardReached &= r.reached;
     const double old = history[static_cast<std::size_t>(it % window)];
     const bool stalled = it >= window && old - total <= options.stallTolerance * (1 + old);
     history[static_cast<std::size_t>(it % window)] = total;
     if ((hardReached && (!hasPosture || stalled)) || stalled || it >= maxIterations) break;
+    if (jacobianMethod) {
+      levelErrors(tasks, data, result.residuals, data.backupLevelError);
+      data.backupQ = data.q;
+      data.backupEuler = data.euler;
+      data.backupRotation = data.pose.rotation;
+      data.backupTranslation = data.pose.translation;
+    }
     switch (method) {
       case Method::Moment:
         detail::momentSweep(model, tasks, data, momentGain);
@@ -209,12 +260,14 @@ IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
       case Method::Transpose:
         detail::buildSystem(model, tasks, data, options);
         detail::transposeStep(model, data);
+        data.step *= stepScale;
         detail::applyStep(model, data, data.step, options);
         break;
       case Method::Dls:
       case Method::Prioritized:
         detail::buildSystem(model, tasks, data, options);
         detail::cascadeStep(model, tasks, data, options, method == Method::Prioritized);
+        data.step *= stepScale;
         detail::applyStep(model, data, data.step, options);
         break;
     }

@@ -19,7 +19,8 @@
 //               DOFs whose step would cross a limit are clamped to it, dropped from the
 //               active set, and the whole cascade is solved again.
 // Every method: stiffness scales each DOF's step by (1 − stiffness); every DOF ends within its
-// limits; steps are capped (maxPositionStep, maxAngleStep) so the linearisation holds.
+// limits; steps are capped (maxPositionStep, maxAngleStep) so the linearisation holds, and the
+// Jacobian methods halve their step while the total error does not decrease.
 #pragma once
 
 #include <optional>
@@ -44,8 +45,10 @@ struct SolveOptions {
   double momentGain = 0.01;            // the course's reducer k (Moment)
   double maxPositionStep = 0.1;        // metres of task error taken per iteration
   double maxAngleStep = 0.3;           // radians, per task error and per DOF step
-  double dampingMax = 0.05;            // λmax (Dls, Prioritized)
-  double dampingEpsilon = 0.05;        // ε: singular values below it get damped
+  // Damping (Dls, Prioritized), in the Jacobian's units (metres per radian for position rows):
+  // singular values below ε are damped, up to λmax at σ = 0.
+  double dampingMax = 0.1;
+  double dampingEpsilon = 0.1;
   // Stop early when the total error improves by less than this (relative) over `stallWindow`
   // iterations (a local minimum or an unreachable target).
   double stallTolerance = 1e-9;

@@ -1,0 +1,68 @@
+// Humanoids for the IK tests: our models/ files (read with the per-encoding readers) and small
+// inline X3D skeletons.
+#pragma once
+
+#include <doctest/doctest.h>
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <random>
+#include <string>
+
+#include "hanim/forward_kinematics.h"
+#include "hanim/humanoid.h"
+#include "ik/dofs.h"
+#include "parser/file_bytes.h"
+#include "parser/read.h"
+#include "tests/support/paths.h"
+
+namespace hanim::test {
+
+inline std::optional<Humanoid> humanoidFromText(const std::string& text, const std::string& name) {
+  std::size_t i = 0;
+  while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+  parser::ReadResult r = i < text.size() && text[i] == '<' ? parser::readXml(text, name, {})
+                                                           : parser::readClassic(text, name, {});
+  if (!r.ok()) return std::nullopt;
+  Result<Humanoid> h = buildHumanoid(r.scene);
+  if (!h.ok()) return std::nullopt;
+  return std::move(h.value);
+}
+
+// models/<file>; nullopt (with a MESSAGE) when it is missing or does not read.
+inline std::optional<Humanoid> modelHumanoid(const std::string& file) {
+  const std::string path = (sourceDir() / "models" / file).string();
+  std::string bytes, error;
+  if (!std::filesystem::exists(path) ||
+      !parser::readFileBytes(path, bytes, std::size_t{1} << 30, error)) {
+    MESSAGE("skipped: cannot read " << path);
+    return std::nullopt;
+  }
+  return humanoidFromText(bytes, path);
+}
+
+// Every constrained axis of every joint within its limits, read back from the pose's rotations
+// (not from the solver's angles). Returns the worst violation in radians (0 = none).
+inline double worstLimitViolation(const Humanoid& h, const Pose& pose) {
+  double worst = 0;
+  for (int j = 0; j < h.jointCount(); ++j) {
+    const Joint& joint = h.joints[j];
+    ik::AxisLimit lim[3];
+    bool any = false;
+    for (int k = 0; k < 3; ++k) {
+      lim[k] = ik::axisLimit(joint, k);
+      any |= lim[k].kind != ik::AxisLimit::Free;
+    }
+    if (!any) continue;
+    const Vec3 a = ik::eulerAngles(joint.limitOrientation, pose.rotation[j]);
+    for (int k = 0; k < 3; ++k) {
+      if (lim[k].kind == ik::AxisLimit::Free) continue;
+      worst = std::max({worst, lim[k].lower - a[k], a[k] - lim[k].upper});
+    }
+  }
+  return worst;
+}
+
+}  // namespace hanim::test
