@@ -56,11 +56,14 @@ struct IkData {
   std::vector<std::uint8_t> active;
   std::vector<int> taskRow, taskLevel, taskOrder;  // per task: first row, level; sorted order
   std::vector<IkLevel> levels;
-  // The state before the last step (a rejected step is undone).
-  Eigen::VectorXd backupQ;
-  std::vector<Vec3> backupEuler;
-  std::vector<Quat> backupRotation;
-  std::vector<Vec3> backupTranslation;
+  // Saved states: before the last step (a rejected step is undone), the best restart.
+  struct State {
+    Eigen::VectorXd q;
+    std::vector<Vec3> euler;
+    std::vector<Quat> rotation;
+    std::vector<Vec3> translation;
+  };
+  State backup, best;
   std::vector<double> levelError, backupLevelError;  // per level: weighted error sum
 };
 

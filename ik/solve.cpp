@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
 
 #include "ik/detail/kinematics.h"
 
@@ -66,6 +67,9 @@ std::string_view statusName(IkStatus s) {
 }
 
 namespace {
+
+IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& data,
+                   const SolveOptions& options);
 
 bool finite(const Vec3& v) { return v.allFinite(); }
 
@@ -190,10 +194,84 @@ bool worse(const std::vector<double>& now, const std::vector<double>& before) {
   return false;
 }
 
+
+void saveState(const IkData& data, IkData::State& s) {
+  s.q = data.q;
+  s.euler = data.euler;
+  s.rotation = data.pose.rotation;
+  s.translation = data.pose.translation;
+}
+void loadState(const IkData::State& s, IkData& data) {
+  data.q = s.q;
+  data.euler = s.euler;
+  data.pose.rotation = s.rotation;
+  data.pose.translation = s.translation;
+}
+
+// A random in-limit configuration of the rotation DOFs (translations kept): limited axes
+// uniform in their range, free ones within ±π/2, ball joints turned by up to 1 rad.
+void randomise(const IkModel& model, IkData& data, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (std::size_t s = 0; s < model.dofs.joints.size(); ++s) {
+    const JointDofs& jd = model.dofs.joints[s];
+    if (jd.rotationCount == 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int d = jd.rotationDof[k];
+      if (d < 0) continue;
+      const Dof& dof = model.dofs.dofs[d];
+      if (dof.gain <= 0) continue;
+      double delta;
+      if (dof.kind == DofKind::Ball) {
+        delta = unit(rng) * 0.6;
+      } else {
+        const double lo = std::max(dof.lower, -M_PI / 2), hi = std::min(dof.upper, M_PI / 2);
+        const double v = std::isfinite(dof.lower) && std::isfinite(dof.upper)
+                             ? std::uniform_real_distribution<double>(dof.lower, dof.upper)(rng)
+                             : std::uniform_real_distribution<double>(lo, hi)(rng);
+        delta = v - data.q[d];
+      }
+      detail::applyDofDelta(model, data, d, delta);
+    }
+  }
+}
+
 }  // namespace
 
 IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
                const SolveOptions& options) {
+  IkResult result = solveOnce(model, tasks, data, options);
+  if (result.status == IkStatus::InvalidInput || result.status == IkStatus::Reached ||
+      options.restarts <= 0)
+    return result;
+  // Restarts from random in-limit poses (limits make local minima); the best result is kept,
+  // compared level by level.
+  saveState(data, data.best);
+  std::vector<double> bestErrors = levelErrors(tasks, data, result.residuals, data.levelError);
+  IkResult best = result;
+  int iterations = result.iterations;
+  std::mt19937 rng(20051115);
+  for (int r = 0; r < options.restarts; ++r) {
+    randomise(model, data, rng);
+    IkResult trial = solveOnce(model, tasks, data, options);
+    iterations += trial.iterations;
+    std::vector<double>& errors = levelErrors(tasks, data, trial.residuals, data.levelError);
+    if (trial.status == IkStatus::Reached || worse(bestErrors, errors)) {
+      best = trial;
+      bestErrors = errors;
+      saveState(data, data.best);
+      if (trial.status == IkStatus::Reached) break;
+    }
+  }
+  loadState(data.best, data);
+  detail::updateKinematics(model, tasks, data);
+  best.iterations = iterations;
+  return best;
+}
+
+namespace {
+
+IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& data,
+                   const SolveOptions& options) {
   IkResult result;
   result.message = validate(model, tasks, data, options);
   if (!result.message.empty()) return result;
@@ -225,10 +303,7 @@ IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
     double total = detail::computeResiduals(model, tasks, data, options, result.residuals);
     if (jacobianMethod && it > 0) {
       if (worse(levelErrors(tasks, data, result.residuals, data.levelError), data.backupLevelError)) {
-        data.q = data.backupQ;
-        data.euler = data.backupEuler;
-        data.pose.rotation = data.backupRotation;
-        data.pose.translation = data.backupTranslation;
+        loadState(data.backup, data);
         detail::updateKinematics(model, tasks, data);
         total = detail::computeResiduals(model, tasks, data, options, result.residuals);
         levelErrors(tasks, data, result.residuals, data.levelError);
@@ -245,10 +320,7 @@ IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
     if ((hardReached && (!hasPosture || stalled)) || stalled || it >= maxIterations) break;
     if (jacobianMethod) {
       levelErrors(tasks, data, result.residuals, data.backupLevelError);
-      data.backupQ = data.q;
-      data.backupEuler = data.euler;
-      data.backupRotation = data.pose.rotation;
-      data.backupTranslation = data.pose.translation;
+      saveState(data, data.backup);
     }
     switch (method) {
       case Method::Moment:
@@ -277,6 +349,8 @@ IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
   result.status = statusOf(tasks, result.residuals);
   return result;
 }
+
+}  // namespace
 
 IkResult solve(const IkModel& model, std::span<const Task> tasks, Pose& pose,
                const SolveOptions& options) {

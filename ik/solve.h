@@ -53,6 +53,9 @@ struct SolveOptions {
   // iterations (a local minimum or an unreachable target).
   double stallTolerance = 1e-9;
   int stallWindow = 20;
+  // When the first attempt does not reach every task: this many more from random in-limit
+  // poses of the rotation DOFs (deterministic), keeping the best (level by level).
+  int restarts = 0;
 };
 int defaultIterations(Method m);
 

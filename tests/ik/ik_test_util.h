@@ -56,11 +56,25 @@ inline double worstLimitViolation(const Humanoid& h, const Pose& pose) {
       any |= lim[k].kind != ik::AxisLimit::Free;
     }
     if (!any) continue;
+    // Rx(a)Ry(b)Rz(c) = Rx(a+π)Ry(π−b)Rz(c+π), and each angle is defined modulo 2π: the
+    // rotation is legal when some representation is within every limit.
     const Vec3 a = ik::eulerAngles(joint.limitOrientation, pose.rotation[j]);
-    for (int k = 0; k < 3; ++k) {
-      if (lim[k].kind == ik::AxisLimit::Free) continue;
-      worst = std::max({worst, lim[k].lower - a[k], a[k] - lim[k].upper});
+    const Vec3 other(a.x() + M_PI, M_PI - a.y(), a.z() + M_PI);
+    double best = 1e9;
+    for (const Vec3& v : {a, other}) {
+      double bad = 0;
+      for (int k = 0; k < 3; ++k) {
+        if (lim[k].kind == ik::AxisLimit::Free) continue;
+        double axisBad = 1e9;
+        for (int turn = -2; turn <= 2; ++turn) {
+          const double x = v[k] + 2 * M_PI * turn;
+          axisBad = std::min(axisBad, std::max({0.0, lim[k].lower - x, x - lim[k].upper}));
+        }
+        bad = std::max(bad, axisBad);
+      }
+      best = std::min(best, bad);
     }
+    worst = std::max(worst, best);
   }
   return worst;
 }
