@@ -41,7 +41,7 @@ add_library(hanim_core ${HANIM_CORE_SOURCES})
 add_library(hanim::core ALIAS hanim_core)
 target_include_directories(hanim_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
-target_link_libraries(hanim_core PUBLIC Eigen3::Eigen PRIVATE LibXml2::LibXml2 ZLIB::ZLIB hanim_warnings)
+target_link_libraries(hanim_core PUBLIC Eigen3::Eigen PRIVATE LibXml2::LibXml2 ZLIB::ZLIB $<BUILD_INTERFACE:hanim_warnings>)
 
 if(HANIM_BUILD_VIEWER)
   add_subdirectory(viewer)

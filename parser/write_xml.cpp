@@ -1,0 +1,350 @@
+// The X3D XML writer: nodes as elements, fields as attributes, SFNode/MFNode values as child
+// elements placed by containerField.
+#include <string>
+
+#include "parser/detail/write_common.h"
+#include "parser/node_table.h"
+
+namespace hanim::parser::detail {
+namespace {
+
+// Attribute values are delimited by '. Line breaks and tabs become character references because
+// XML attribute-value normalisation would turn literal ones into spaces.
+void appendEscaped(std::string& out, std::string_view s) {
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '\'': out += "&apos;"; break;
+      case '\n': out += "&#10;"; break;
+      case '\r': out += "&#13;"; break;
+      case '\t': out += "&#9;"; break;
+      default: out += c;
+    }
+  }
+}
+
+// MFString attribute syntax: "a" "b", with \" and \\ inside the quotes.
+std::string mfStringText(const std::vector<std::string>& strings) {
+  std::string out;
+  for (const std::string& s : strings) {
+    if (!out.empty()) out += ' ';
+    out += '"';
+    for (char c : s) {
+      if (c == '"' || c == '\\') out += '\\';
+      out += c;
+    }
+    out += '"';
+  }
+  return out;
+}
+
+// The attribute text of a non-node value; tuples of MF values are separated by commas.
+std::string valueText(const FieldValue& v) {
+  FieldType t = v.type;
+  if (t == FieldType::Unknown) return v.raw;
+  if (t == FieldType::SFString) return v.strings.empty() ? std::string() : v.strings[0];
+  if (t == FieldType::MFString) return mfStringText(v.strings);
+  std::string out;
+  if (isBoolType(t)) {
+    for (std::size_t i = 0; i < v.numbers.size(); ++i)
+      out += std::string(i ? " " : "") + (v.numbers[i] != 0 ? "true" : "false");
+    return out;
+  }
+  std::size_t c = static_cast<std::size_t>(componentCount(t));
+  if (c == 0 || !isMultiple(t)) {  // SF values and images: one run of numbers
+    appendNumbers(out, v, 0, v.numbers.size());
+    return out;
+  }
+  for (std::size_t i = 0; i + c <= v.numbers.size(); i += c) {
+    if (i) out += ", ";
+    appendNumbers(out, v, i, c);
+  }
+  return out;
+}
+
+class XmlWriter {
+ public:
+  explicit XmlWriter(WriteContext& ctx) : ctx_(ctx) {}
+
+  std::string run() {
+    const Scene& s = ctx_.scene;
+    std::string version = x3dVersionFor(s, ctx_.options);
+    out_ = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    out_ += "<!DOCTYPE X3D PUBLIC \"ISO//Web3D//DTD X3D " + version +
+            "//EN\" \"https://www.web3d.org/specifications/x3d-" + version + ".dtd\">\n";
+    out_ += "<X3D";
+    attr("profile", s.profile.empty() ? std::string("Immersive") : s.profile);
+    attr("version", version);
+    attr("xmlns:xsd", "http://www.w3.org/2001/XMLSchema-instance");
+    attr("xsd:noNamespaceSchemaLocation",
+         "https://www.web3d.org/specifications/x3d-" + version + ".xsd");
+    out_ += ">";
+    head(1);
+    newline(1);
+    out_ += "<Scene>";
+    Scope scope;
+    body(s.body, scope, 2);
+    newline(1);
+    out_ += "</Scene>\n</X3D>\n";
+    return std::move(out_);
+  }
+
+ private:
+  WriteContext& ctx_;
+  std::string out_;
+
+  void newline(int depth) {
+    out_ += '\n';
+    out_.append(static_cast<std::size_t>(depth * ctx_.options.indent), ' ');
+  }
+  void attr(std::string_view name, std::string_view value) {
+    out_ += ' ';
+    out_ += name;
+    out_ += "='";
+    appendEscaped(out_, value);
+    out_ += '\'';
+  }
+
+  void head(int depth) {
+    const Scene& s = ctx_.scene;
+    if (s.components.empty() && s.units.empty() && s.metas.empty()) return;
+    newline(depth);
+    out_ += "<head>";
+    for (const Component& c : s.components) {
+      newline(depth + 1);
+      out_ += "<component";
+      attr("name", c.name);
+      attr("level", std::to_string(c.level));
+      out_ += "/>";
+    }
+    for (const Unit& u : s.units) {
+      newline(depth + 1);
+      out_ += "<unit";
+      attr("category", u.category);
+      attr("name", u.name);
+      attr("conversionFactor", formatNumber(u.conversionFactor));
+      out_ += "/>";
+    }
+    for (const Meta& m : s.metas) {
+      newline(depth + 1);
+      out_ += "<meta";
+      if (!m.name.empty()) attr("name", m.name);
+      attr("content", m.content);
+      for (const auto& [k, v] : m.extra) attr(k, v);
+      out_ += "/>";
+    }
+    newline(depth);
+    out_ += "</head>";
+  }
+
+  void body(const Body& b, Scope& scope, int depth) {
+    for (const Statement& st : b.statements) {
+      if (const NodePtr* n = std::get_if<NodePtr>(&st)) {
+        if (*n) node(*n, nullptr, scope, depth);
+      } else if (const auto* p = std::get_if<std::shared_ptr<ProtoDecl>>(&st)) {
+        if (*p) proto(**p, scope, depth);
+      } else if (const Route* r = std::get_if<Route>(&st)) {
+        newline(depth);
+        out_ += "<ROUTE";
+        attr("fromNode", r->fromNode);
+        attr("fromField", r->fromField);
+        attr("toNode", r->toNode);
+        attr("toField", r->toField);
+        out_ += "/>";
+      } else if (const Import* im = std::get_if<Import>(&st)) {
+        newline(depth);
+        out_ += "<IMPORT";
+        attr("inlineDEF", im->inlineDef);
+        attr("importedDEF", im->exportedName);
+        if (!im->as.empty()) attr("AS", im->as);
+        out_ += "/>";
+      } else if (const Export* ex = std::get_if<Export>(&st)) {
+        newline(depth);
+        out_ += "<EXPORT";
+        attr("localDEF", ex->localDef);
+        if (!ex->as.empty()) attr("AS", ex->as);
+        out_ += "/>";
+      }
+    }
+  }
+
+  void proto(const ProtoDecl& p, Scope& scope, int depth) {
+    newline(depth);
+    out_ += p.external ? "<ExternProtoDeclare" : "<ProtoDeclare";
+    attr("name", p.name);
+    if (p.external) attr("url", mfStringText(p.urls));
+    if (!p.appinfo.empty()) attr("appinfo", p.appinfo);
+    if (!p.documentation.empty()) attr("documentation", p.documentation);
+    out_ += ">";
+    scope.protoNames.insert(p.name);
+    int fieldDepth = depth + 1;
+    if (!p.external) {
+      fieldDepth = depth + 2;
+      if (!p.interface.empty()) {
+        newline(depth + 1);
+        out_ += "<ProtoInterface>";
+      }
+    }
+    for (const FieldDecl& f : p.interface) fieldDecl(f, !p.external, scope, fieldDepth);
+    if (p.external) {
+      newline(depth);
+      out_ += "</ExternProtoDeclare>";
+      return;
+    }
+    if (!p.interface.empty()) {
+      newline(depth + 1);
+      out_ += "</ProtoInterface>";
+    }
+    newline(depth + 1);
+    out_ += "<ProtoBody>";
+    Scope inner;
+    inner.protoNames = scope.protoNames;
+    body(p.body, inner, depth + 2);
+    newline(depth + 1);
+    out_ += "</ProtoBody>";
+    newline(depth);
+    out_ += "</ProtoDeclare>";
+  }
+
+  // <field name type accessType [value]> with node values as child elements.
+  void fieldDecl(const FieldDecl& f, bool withValue, Scope& scope, int depth) {
+    newline(depth);
+    out_ += "<field";
+    attr("name", f.name);
+    attr("type", fieldTypeName(f.type));
+    attr("accessType", accessTypeName(f.access));
+    if (!f.appinfo.empty()) attr("appinfo", f.appinfo);
+    if (!f.documentation.empty()) attr("documentation", f.documentation);
+    withValue = withValue && f.hasValue;
+    if (withValue) ctx_.checkFinite(f.value, f.name, f.loc);
+    if (withValue && !isNodeType(f.type)) attr("value", valueText(f.value));
+    if (!withValue || !isNodeType(f.type) || f.value.nodes.empty()) {
+      out_ += "/>";
+      return;
+    }
+    out_ += ">";
+    for (const NodePtr& c : f.value.nodes)
+      if (c) node(c, nullptr, scope, depth + 1);
+    newline(depth);
+    out_ += "</field>";
+  }
+
+  // containerField is written only where the reader could not infer it: when the containing
+  // field differs from the child type's default ("children" for PROTO instances), and for
+  // unknown types whenever the field is not "children" or the source spelled one out.
+  void containerField(const Node& n, bool proto, const std::string* field) {
+    if (!field) return;
+    const NodeTypeInfo* info = proto ? nullptr : typeInfo(n);
+    bool needed;
+    if (info)
+      needed = *field != info->containerField;
+    else if (proto)
+      needed = *field != "children";
+    else
+      needed = *field != "children" || !n.containerField.empty();
+    if (needed) attr("containerField", *field);
+  }
+
+  void open(const Node& n, bool proto) {
+    out_ += '<';
+    if (proto) {
+      out_ += "ProtoInstance";
+      attr("name", n.type);
+    } else {
+      out_ += n.type;
+    }
+  }
+  void close(const Node& n, bool proto) {
+    out_ += "</";
+    out_ += proto ? std::string_view("ProtoInstance") : std::string_view(n.type);
+    out_ += '>';
+  }
+
+  // `field`: the containing field of a node child, nullptr at the top of a body or inside
+  // <field>/<fieldValue>, where no containerField is needed.
+  void node(const NodePtr& np, const std::string* field, Scope& scope, int depth) {
+    const Node& n = *np;
+    bool proto = isProtoInstance(n, scope);
+    const std::string& def = ctx_.defs.of(n);
+    newline(depth);
+    open(n, proto);
+    if (!def.empty() && scope.written.count(&n)) {
+      attr("USE", def);
+      containerField(n, proto, field);
+      out_ += "/>";
+      return;
+    }
+    scope.written.insert(&n);
+    if (!def.empty()) attr("DEF", def);
+    bool hasChildren = !n.is.empty() || !n.userFields.empty();
+    for (const Field& f : n.fields) {
+      ctx_.checkFinite(f.value, n.type + "." + f.name, f.loc);
+      if (proto || isNodeType(f.value.type)) {
+        hasChildren = hasChildren || proto || !f.value.nodes.empty();
+        continue;
+      }
+      attr(f.name, valueText(f.value));
+    }
+    containerField(n, proto, field);
+    if (!hasChildren) {
+      out_ += "/>";
+      return;
+    }
+    out_ += '>';
+    if (!n.is.empty()) {
+      newline(depth + 1);
+      out_ += "<IS>";
+      for (const IsConnection& c : n.is) {
+        newline(depth + 2);
+        out_ += "<connect";
+        attr("nodeField", c.nodeField);
+        attr("protoField", c.protoField);
+        out_ += "/>";
+      }
+      newline(depth + 1);
+      out_ += "</IS>";
+    }
+    for (const FieldDecl& f : n.userFields) fieldDecl(f, true, scope, depth + 1);
+    for (const Field& f : n.fields) {
+      if (proto) {
+        fieldValue(f, scope, depth + 1);
+      } else if (isNodeType(f.value.type)) {
+        for (const NodePtr& c : f.value.nodes)
+          if (c) node(c, &f.name, scope, depth + 1);
+      }
+    }
+    newline(depth);
+    close(n, proto);
+  }
+
+  void fieldValue(const Field& f, Scope& scope, int depth) {
+    newline(depth);
+    out_ += "<fieldValue";
+    attr("name", f.name);
+    if (!isNodeType(f.value.type)) {
+      attr("value", valueText(f.value));
+      out_ += "/>";
+      return;
+    }
+    if (f.value.nodes.empty()) {
+      out_ += "/>";
+      return;
+    }
+    out_ += '>';
+    for (const NodePtr& c : f.value.nodes)
+      if (c) node(c, nullptr, scope, depth + 1);
+    newline(depth);
+    out_ += "</fieldValue>";
+  }
+};
+
+}  // namespace
+
+std::string writeXml(const Scene& scene, Diagnostics& diagnostics, const WriteOptions& options) {
+  WriteContext ctx(scene, diagnostics, options);
+  return XmlWriter(ctx).run();
+}
+
+}  // namespace hanim::parser::detail
