@@ -1,0 +1,198 @@
+#include <doctest/doctest.h>
+
+#include "parser/write.h"
+#include "tests/support/scene_builder.h"
+
+using namespace hanim::parser;
+using namespace hanim::test;
+
+namespace {
+
+using A = AccessType;
+using T = FieldType;
+
+const char* kHeader33 =
+    "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    "<!DOCTYPE X3D PUBLIC \"ISO//Web3D//DTD X3D 3.3//EN\" "
+    "\"https://www.web3d.org/specifications/x3d-3.3.dtd\">\n"
+    "<X3D profile='Immersive' version='3.3' "
+    "xmlns:xsd='http://www.w3.org/2001/XMLSchema-instance' "
+    "xsd:noNamespaceSchemaLocation='https://www.web3d.org/specifications/x3d-3.3.xsd'>\n";
+
+}  // namespace
+
+TEST_CASE("the XML writer writes nodes as elements with DEF first and USE after") {
+  Scene s;
+  NodePtr box = set(node("Box", "B"), "size", nums(T::SFVec3f, {1, 2, 3}));
+  NodePtr t = node("Transform", "T");
+  set(t, "translation", nums(T::SFVec3f, {1, 2, 3}));
+  set(t, "children", kids(T::MFNode, {set(node("Shape"), "geometry", kids(T::SFNode, {box})),
+                                      box}));
+  add(s, t);
+  add(s, Route{"T", "translation_changed", "T", "set_translation", {}});
+  Diagnostics d;
+  CHECK(writeScene(s, Encoding::Xml, d) ==
+        std::string(kHeader33) +
+            "  <Scene>\n"
+            "    <Transform DEF='T' translation='1 2 3'>\n"
+            "      <Shape>\n"
+            "        <Box DEF='B' size='1 2 3'/>\n"
+            "      </Shape>\n"
+            "      <Box USE='B' containerField='children'/>\n"
+            "    </Transform>\n"
+            "    <ROUTE fromNode='T' fromField='translation_changed' toNode='T' "
+            "toField='set_translation'/>\n"
+            "  </Scene>\n"
+            "</X3D>\n");
+  CHECK(d.empty());
+}
+
+TEST_CASE("the XML writer spells values and escapes attribute text") {
+  Scene s;
+  s.version = "4.0";
+  s.profile = "Full";
+  s.components.push_back({"HAnim", 2, {}});
+  s.units.push_back({"angle", "degree", 0.017453292519943295, {}});
+  s.metas.push_back({"description", "<a & b>", {{"lang", "en"}}, {}});
+  NodePtr n = node("Thing");
+  set(n, "b", nums(T::SFBool, {0}));
+  set(n, "bs", nums(T::MFBool, {1, 0}));
+  set(n, "s", strs(T::SFString, {"it's <x> & \"y\"\nz"}));
+  set(n, "ss", strs(T::MFString, {"say \"hi\"", "back\\slash", "O'Neil"}));
+  set(n, "v", nums(T::MFVec3f, {1, 2, 3, 4, 5, 6}));
+  set(n, "f", nums(T::MFFloat, {0.1, 0.2}));
+  set(n, "img", nums(T::SFImage, {1, 1, 3, 16711680}));
+  set(n, "u", raw("\"raw\" & <text>"));
+  add(s, n);
+  Diagnostics d;
+  std::string text = writeScene(s, Encoding::Xml, d);
+  CHECK(text.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                   "<!DOCTYPE X3D PUBLIC \"ISO//Web3D//DTD X3D 4.0//EN\" "
+                   "\"https://www.web3d.org/specifications/x3d-4.0.dtd\">\n"
+                   "<X3D profile='Full' version='4.0' ",
+                   0) == 0);
+  CHECK(text.find("  <head>\n"
+                  "    <component name='HAnim' level='2'/>\n"
+                  "    <unit category='angle' name='degree' "
+                  "conversionFactor='0.017453292519943295'/>\n"
+                  "    <meta name='description' content='&lt;a &amp; b&gt;' lang='en'/>\n"
+                  "  </head>\n"
+                  "  <Scene>\n") != std::string::npos);
+  CHECK(text.find("    <Thing b='false' bs='true false' "
+                  "s='it&apos;s &lt;x&gt; &amp; \"y\"&#10;z' "
+                  "ss='\"say \\\"hi\\\"\" \"back\\\\slash\" \"O&apos;Neil\"' "
+                  "v='1 2 3, 4 5 6' f='0.1, 0.2' img='1 1 3 16711680' "
+                  "u='\"raw\" &amp; &lt;text&gt;'/>\n") != std::string::npos);
+}
+
+TEST_CASE("the XML writer writes PROTO declarations, instances, IS and Script fields") {
+  Scene s;
+  auto p = std::make_shared<ProtoDecl>();
+  p->name = "Joint";
+  p->interface.push_back(decl(A::InputOutput, T::SFVec3f, "pos", nums(T::SFVec3f, {0, 0, 0})));
+  p->interface.push_back(decl(A::InitializeOnly, T::MFNode, "kids"));
+  p->interface.back().documentation = "child joints";
+  NodePtr body = node("Transform");
+  body->is.push_back({"translation", "pos", {}});
+  body->is.push_back({"children", "kids", {}});
+  p->body.statements.push_back(body);
+  add(s, p);
+  auto e = std::make_shared<ProtoDecl>();
+  e->name = "Far";
+  e->external = true;
+  e->interface.push_back(decl(A::InputOutput, T::SFFloat, "x"));
+  e->urls = {"far.x3d#Far"};
+  add(s, e);
+  NodePtr j = instance(*p, "J");
+  set(j, "pos", nums(T::SFVec3f, {1, 2, 3}));
+  set(j, "kids", kids(T::MFNode, {instance(*e)}));
+  NodePtr shape = set(node("Shape"), "geometry", kids(T::SFNode, {instance(*e, "F")}));
+  NodePtr script = node("Script", "S");
+  script->userFields.push_back(decl(A::InitializeOnly, T::SFNode, "target", kids(T::SFNode, {j})));
+  script->userFields.push_back(decl(A::OutputOnly, T::SFTime, "fired"));
+  set(script, "url", strs(T::MFString, {"run.js"}));
+  add(s, set(node("Group"), "children", kids(T::MFNode, {shape, script})));
+  add(s, Import{"I", "e", "", {}});
+  add(s, Export{"S", "script", {}});
+  Diagnostics d;
+  CHECK(writeScene(s, Encoding::Xml, d) ==
+        std::string(kHeader33) +
+            "  <Scene>\n"
+            "    <ProtoDeclare name='Joint'>\n"
+            "      <ProtoInterface>\n"
+            "        <field name='pos' type='SFVec3f' accessType='inputOutput' value='0 0 0'/>\n"
+            "        <field name='kids' type='MFNode' accessType='initializeOnly' "
+            "documentation='child joints'/>\n"
+            "      </ProtoInterface>\n"
+            "      <ProtoBody>\n"
+            "        <Transform>\n"
+            "          <IS>\n"
+            "            <connect nodeField='translation' protoField='pos'/>\n"
+            "            <connect nodeField='children' protoField='kids'/>\n"
+            "          </IS>\n"
+            "        </Transform>\n"
+            "      </ProtoBody>\n"
+            "    </ProtoDeclare>\n"
+            "    <ExternProtoDeclare name='Far' url='\"far.x3d#Far\"'>\n"
+            "      <field name='x' type='SFFloat' accessType='inputOutput'/>\n"
+            "    </ExternProtoDeclare>\n"
+            "    <Group>\n"
+            "      <Shape>\n"
+            "        <ProtoInstance name='Far' DEF='F' containerField='geometry'/>\n"
+            "      </Shape>\n"
+            "      <Script DEF='S' url='\"run.js\"'>\n"
+            "        <field name='target' type='SFNode' accessType='initializeOnly'>\n"
+            "          <ProtoInstance name='Joint' DEF='J'>\n"
+            "            <fieldValue name='pos' value='1 2 3'/>\n"
+            "            <fieldValue name='kids'>\n"
+            "              <ProtoInstance name='Far'/>\n"
+            "            </fieldValue>\n"
+            "          </ProtoInstance>\n"
+            "        </field>\n"
+            "        <field name='fired' type='SFTime' accessType='outputOnly'/>\n"
+            "      </Script>\n"
+            "    </Group>\n"
+            "    <IMPORT inlineDEF='I' importedDEF='e'/>\n"
+            "    <EXPORT localDEF='S' AS='script'/>\n"
+            "  </Scene>\n"
+            "</X3D>\n");
+}
+
+TEST_CASE("the XML writer writes containerField only where it cannot be inferred") {
+  Scene s;
+  NodePtr meta = node("MetadataString");
+  NodePtr u = unknownNode("Gadget");
+  set(u, "speed", raw("3"));
+  NodePtr v = unknownNode("Widget");
+  v->containerField = "children";
+  NodePtr g = node("Group");
+  set(g, "metadata", kids(T::SFNode, {meta}));
+  set(g, "children", kids(T::MFNode, {u, v, node("Shape")}));
+  set(g, "extra", kids(T::MFNode, {node("Shape")}));
+  add(s, g);
+  Diagnostics d;
+  CHECK(writeScene(s, Encoding::Xml, d) ==
+        std::string(kHeader33) +
+            "  <Scene>\n"
+            "    <Group>\n"
+            "      <MetadataString/>\n"
+            "      <Gadget speed='3'/>\n"
+            "      <Widget containerField='children'/>\n"
+            "      <Shape/>\n"
+            "      <Shape containerField='extra'/>\n"
+            "    </Group>\n"
+            "  </Scene>\n"
+            "</X3D>\n");
+}
+
+TEST_CASE("the XML writer writes the version asked for, and 3.3 for a VRML97 scene") {
+  Scene s;
+  s.encoding = Encoding::Vrml97;
+  s.version = "2.0";
+  Diagnostics d;
+  CHECK(writeScene(s, Encoding::Xml, d).find("version='3.3'") != std::string::npos);
+  WriteOptions o;
+  o.x3dVersion = "4.1";
+  CHECK(writeScene(s, Encoding::Xml, d, o).find("version='4.1'") != std::string::npos);
+  CHECK(writeScene(s, Encoding::Classic, d, o).rfind("#X3D V4.1 utf8\n", 0) == 0);
+}
