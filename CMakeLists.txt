@@ -61,5 +61,5 @@ install(TARGETS hanim_core EXPORT hanimTargets ARCHIVE DESTINATION ${CMAKE_INSTA
 install(DIRECTORY parser hanim ik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(EXPORT hanimTargets NAMESPACE hanim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hanim)
 file(WRITE ${PROJECT_BINARY_DIR}/hanimConfig.cmake
-     "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3)\ninclude(\${CMAKE_CURRENT_LIST_DIR}/hanimTargets.cmake)\n")
+     "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3)\nfind_dependency(LibXml2)\nfind_dependency(ZLIB)\ninclude(\${CMAKE_CURRENT_LIST_DIR}/hanimTargets.cmake)\n")
 install(FILES ${PROJECT_BINARY_DIR}/hanimConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hanim)
