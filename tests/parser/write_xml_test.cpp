@@ -166,8 +166,9 @@ TEST_CASE("the XML writer writes containerField only where it cannot be inferred
   NodePtr v = unknownNode("Widget");
   v->containerField = "children";
   NodePtr g = node("Group");
-  set(g, "metadata", kids(T::SFNode, {meta}));
-  set(g, "children", kids(T::MFNode, {u, v, node("Shape")}));
+  set(g, "metadata", kids(T::SFNode, {meta}));  // the node table's default for it is 'value'
+  NodePtr faces = set(node("IndexedFaceSet"), "coord", kids(T::SFNode, {node("Coordinate")}));
+  set(g, "children", kids(T::MFNode, {u, v, set(node("Shape"), "geometry", kids(T::SFNode, {faces}))}));
   set(g, "extra", kids(T::MFNode, {node("Shape")}));
   add(s, g);
   Diagnostics d;
@@ -175,10 +176,14 @@ TEST_CASE("the XML writer writes containerField only where it cannot be inferred
         std::string(kHeader33) +
             "  <Scene>\n"
             "    <Group>\n"
-            "      <MetadataString/>\n"
+            "      <MetadataString containerField='metadata'/>\n"
             "      <Gadget speed='3'/>\n"
             "      <Widget containerField='children'/>\n"
-            "      <Shape/>\n"
+            "      <Shape>\n"
+            "        <IndexedFaceSet>\n"
+            "          <Coordinate/>\n"
+            "        </IndexedFaceSet>\n"
+            "      </Shape>\n"
             "      <Shape containerField='extra'/>\n"
             "    </Group>\n"
             "  </Scene>\n"
