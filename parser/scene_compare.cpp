@@ -98,8 +98,7 @@ class Comparer {
       const Statement& sa = a.statements[i];
       const Statement& sb = b.statements[i];
       if (sa.index() != sb.index())
-        return fail(path, "statement " + std::to_string(i + 1) + " is a " + kind(sa) + " vs a " +
-                              kind(sb));
+        return fail(path, "statement " + std::to_string(i + 1) + ": " + kind(sa) + " vs " + kind(sb));
       if (const NodePtr* na = std::get_if<NodePtr>(&sa)) {
         if (!node(*na, std::get<NodePtr>(sb), path)) return false;
       } else if (const auto* pa = std::get_if<std::shared_ptr<ProtoDecl>>(&sa)) {
