@@ -1,0 +1,104 @@
+// read -> write (each encoding) -> read gives an equal scene, for every model we have: our own
+// models/ and the external corpus in ../shared/models/external (skipped when absent).
+#include <doctest/doctest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "parser/read.h"
+#include "parser/scene_compare.h"
+#include "parser/write.h"
+#include "tests/support/paths.h"
+
+using namespace hanim::parser;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<fs::path> modelFiles(const fs::path& dir) {
+  std::vector<fs::path> out;
+  if (!fs::exists(dir)) return out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    std::string ext = e.path().extension().string();
+    if (e.is_regular_file() && (ext == ".wrl" || ext == ".x3d" || ext == ".x3dv"))
+      out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string firstErrors(const Diagnostics& d) {
+  std::string s;
+  int max = 3;
+  for (const Diagnostic& x : d.all())
+    if (x.severity == Severity::Error && max-- > 0) s += format(x) + "\n";
+  return s;
+}
+
+// The copy is read under a name in the original's folder so relative URLs (EXTERNPROTO, Inline)
+// resolve as they did for the original.
+std::string copyName(const fs::path& original, Encoding e) {
+  const char* ext = e == Encoding::Xml ? ".x3d" : e == Encoding::Classic ? ".x3dv" : ".wrl";
+  return (original.parent_path() / (original.stem().string() + ".roundtrip" + ext)).string();
+}
+
+void checkFile(const fs::path& path) {
+  CAPTURE(path.string());
+  ReadResult original = readScene(path.string());
+  REQUIRE_MESSAGE(original.ok(), firstErrors(original.diagnostics));
+  for (Encoding e : {Encoding::Xml, Encoding::Classic, Encoding::Vrml97}) {
+    CAPTURE(encodingName(e));
+    Diagnostics wd;
+    std::string text = writeScene(original.scene, e, wd);
+    CHECK_MESSAGE(!wd.hasErrors(), "writing gave errors");
+    ReadResult back = readSceneFromMemory(text, copyName(path, e));
+    CHECK_MESSAGE(back.ok(), firstErrors(back.diagnostics));
+    std::string why;
+    CHECK_MESSAGE(scenesEqual(original.scene, back.scene, &why), why);
+    // Writing what was read back gives the same text: the output is a fixed point.
+    Diagnostics wd2;
+    CHECK(writeScene(back.scene, e, wd2) == text);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("every model in models/ round-trips through the three encodings") {
+  std::vector<fs::path> files = modelFiles(hanim::test::sourceDir() / "models");
+  CHECK(files.size() >= 5);
+  for (const fs::path& p : files) checkFile(p);
+}
+
+TEST_CASE("every external model round-trips through the three encodings") {
+  if (!hanim::test::haveShared()) {
+    MESSAGE("../shared is absent: skipped");
+    return;
+  }
+  std::vector<fs::path> files = modelFiles(hanim::test::external(""));
+  CHECK(files.size() >= 30);
+  for (const fs::path& p : files) checkFile(p);
+}
+
+TEST_CASE("a scene written to a gzip file reads back equal") {
+  fs::path model = hanim::test::sourceDir() / "models" / "loa1_humanoid.x3d";
+  if (!fs::exists(model)) {
+    MESSAGE("models/loa1_humanoid.x3d is absent: skipped");
+    return;
+  }
+  ReadResult original = readScene(model.string());
+  REQUIRE(original.ok());
+  std::string tmpl = (fs::temp_directory_path() / "hanim-rt-XXXXXX").string();
+  fs::path dir = ::mkdtemp(tmpl.data());
+  for (const char* name : {"a.x3dz", "a.x3dv.gz", "a.wrz"}) {
+    CAPTURE(name);
+    fs::path out = dir / name;
+    Diagnostics d;
+    REQUIRE(writeSceneFile(original.scene, out.string(), *encodingFromExtension(name), d));
+    ReadResult back = readScene(out.string());
+    CHECK_MESSAGE(back.ok(), firstErrors(back.diagnostics));
+    std::string why;
+    CHECK_MESSAGE(scenesEqual(original.scene, back.scene, &why), why);
+  }
+  fs::remove_all(dir);
+}
