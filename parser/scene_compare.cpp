@@ -110,12 +110,15 @@ class Comparer {
           return fail(path, "ROUTE " + route(*ra) + " vs " + route(rb));
       } else if (const Import* ia = std::get_if<Import>(&sa)) {
         const Import& ib = std::get<Import>(sb);
+        // An omitted AS names the node by its exported (local) name.
+        auto as = [](const Import& x) { return x.as.empty() ? x.exportedName : x.as; };
         if (ia->inlineDef != ib.inlineDef || ia->exportedName != ib.exportedName ||
-            ia->as != ib.as)
+            as(*ia) != as(ib))
           return fail(path, "IMPORT " + ia->inlineDef + "." + ia->exportedName + " differs");
       } else if (const Export* ea = std::get_if<Export>(&sa)) {
         const Export& eb = std::get<Export>(sb);
-        if (ea->localDef != eb.localDef || ea->as != eb.as)
+        auto as = [](const Export& x) { return x.as.empty() ? x.localDef : x.as; };
+        if (ea->localDef != eb.localDef || as(*ea) != as(eb))
           return fail(path, "EXPORT " + ea->localDef + " differs");
       }
     }

@@ -119,8 +119,9 @@ class ClassicWriter {
         out_ += "ROUTE " + r->fromNode + "." + r->fromField + " TO " + r->toNode + "." + r->toField;
       } else if (const Import* im = std::get_if<Import>(&st)) {
         if (vrml97_) cannot(im->loc, "IMPORT " + im->inlineDef + "." + im->exportedName);
-        out_ += "IMPORT " + im->inlineDef + "." + im->exportedName;
-        if (!im->as.empty()) out_ += " AS " + im->as;
+        // AS is required by the classic grammar; an omitted one means the exported name.
+        out_ += "IMPORT " + im->inlineDef + "." + im->exportedName + " AS " +
+                (im->as.empty() ? im->exportedName : im->as);
       } else if (const Export* ex = std::get_if<Export>(&st)) {
         if (vrml97_) cannot(ex->loc, "EXPORT " + ex->localDef);
         out_ += "EXPORT " + ex->localDef;
@@ -257,7 +258,8 @@ class ClassicWriter {
       return;
     }
     out_ += '[';
-    for (std::size_t i = 0; i + c <= v.numbers.size(); i += c) {
+    // A trailing partial tuple (not from a valid read) is still written, not dropped.
+    for (std::size_t i = 0; i < v.numbers.size(); i += c) {
       if (i) out_ += ',';
       separator(depth);
       element(v, t, i, c);

@@ -57,7 +57,7 @@ std::string valueText(const FieldValue& v) {
     appendNumbers(out, v, 0, v.numbers.size());
     return out;
   }
-  for (std::size_t i = 0; i + c <= v.numbers.size(); i += c) {
+  for (std::size_t i = 0; i < v.numbers.size(); i += c) {
     if (i) out += ", ";
     appendNumbers(out, v, i, c);
   }
