@@ -7,6 +7,8 @@
 //   inputOnly/outputOnly and EXTERNPROTO declarations are ignored;
 // - Unknown raw text is compared after collapsing white space and commas;
 // - appinfo/documentation, containerField and source locations are not compared.
+#include "parser/scene_compare.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -14,7 +16,6 @@
 #include <utility>
 #include <vector>
 
-#include "parser/scene_compare.h"
 #include "parser/write.h"
 
 namespace hanim::parser {
@@ -55,7 +56,8 @@ std::string summary(const FieldValue& v) {
 bool isEmptyDefault(const FieldValue& v, FieldType t) {
   if (isMultiple(t) || t == FieldType::SFNode)
     return v.numbers.empty() && v.strings.empty() && v.nodes.empty();
-  if (t == FieldType::SFString) return v.strings.empty() || (v.strings.size() == 1 && v.strings[0].empty());
+  if (t == FieldType::SFString)
+    return v.strings.empty() || (v.strings.size() == 1 && v.strings[0].empty());
   if (t == FieldType::Unknown) return collapse(v.raw).empty();
   return std::all_of(v.numbers.begin(), v.numbers.end(), [](double x) { return x == 0; });
 }
@@ -98,7 +100,8 @@ class Comparer {
       const Statement& sa = a.statements[i];
       const Statement& sb = b.statements[i];
       if (sa.index() != sb.index())
-        return fail(path, "statement " + std::to_string(i + 1) + ": " + kind(sa) + " vs " + kind(sb));
+        return fail(path,
+                    "statement " + std::to_string(i + 1) + ": " + kind(sa) + " vs " + kind(sb));
       if (const NodePtr* na = std::get_if<NodePtr>(&sa)) {
         if (!node(*na, std::get<NodePtr>(sb), path)) return false;
       } else if (const auto* pa = std::get_if<std::shared_ptr<ProtoDecl>>(&sa)) {
@@ -168,7 +171,8 @@ class Comparer {
     for (const Field& f : b->fields)
       if (!emptyNodeField(f)) fb.push_back(&f);
     for (const Field* f : fa) {
-      auto it = std::find_if(fb.begin(), fb.end(), [&](const Field* g) { return g->name == f->name; });
+      auto it =
+          std::find_if(fb.begin(), fb.end(), [&](const Field* g) { return g->name == f->name; });
       if (it == fb.end()) return fail(path, "field '" + f->name + "' only in the first scene");
       if (!value(f->value, (*it)->value, path, f->name)) return false;
     }
@@ -209,7 +213,8 @@ class Comparer {
       return fail(path, what + "type " + std::string(fieldTypeName(a.type)) + " vs " +
                             std::string(fieldTypeName(b.type)));
     if (a.type == FieldType::Unknown) {
-      if (collapse(a.raw) != collapse(b.raw)) return fail(path, what + summary(a) + " vs " + summary(b));
+      if (collapse(a.raw) != collapse(b.raw))
+        return fail(path, what + summary(a) + " vs " + summary(b));
       return true;
     }
     if (a.numbers.size() != b.numbers.size() || a.strings != b.strings ||

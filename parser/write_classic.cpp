@@ -12,14 +12,30 @@ constexpr std::size_t kWrapColumn = 100;
 
 bool inVrml97(FieldType t) {
   switch (t) {
-    case FieldType::SFBool: case FieldType::SFInt32: case FieldType::MFInt32:
-    case FieldType::SFFloat: case FieldType::MFFloat: case FieldType::SFTime:
-    case FieldType::MFTime: case FieldType::SFString: case FieldType::MFString:
-    case FieldType::SFVec2f: case FieldType::MFVec2f: case FieldType::SFVec3f:
-    case FieldType::MFVec3f: case FieldType::SFRotation: case FieldType::MFRotation:
-    case FieldType::SFColor: case FieldType::MFColor: case FieldType::SFImage:
-    case FieldType::SFNode: case FieldType::MFNode: case FieldType::Unknown: return true;
-    default: return false;
+    case FieldType::SFBool:
+    case FieldType::SFInt32:
+    case FieldType::MFInt32:
+    case FieldType::SFFloat:
+    case FieldType::MFFloat:
+    case FieldType::SFTime:
+    case FieldType::MFTime:
+    case FieldType::SFString:
+    case FieldType::MFString:
+    case FieldType::SFVec2f:
+    case FieldType::MFVec2f:
+    case FieldType::SFVec3f:
+    case FieldType::MFVec3f:
+    case FieldType::SFRotation:
+    case FieldType::MFRotation:
+    case FieldType::SFColor:
+    case FieldType::MFColor:
+    case FieldType::SFImage:
+    case FieldType::SFNode:
+    case FieldType::MFNode:
+    case FieldType::Unknown:
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -139,8 +155,8 @@ class ClassicWriter {
     if (vrml97_)
       for (const FieldDecl& f : p.interface)
         if (!inVrml97(f.type))
-          cannot(f.loc, "the field type " + std::string(fieldTypeName(f.type)) + " of " +
-                            p.name + "." + f.name);
+          cannot(f.loc, "the field type " + std::string(fieldTypeName(f.type)) + " of " + p.name +
+                            "." + f.name);
     out_ += (p.external ? "EXTERNPROTO " : "PROTO ") + p.name + " [";
     for (const FieldDecl& f : p.interface) {
       newline(depth + 1);

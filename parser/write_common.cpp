@@ -1,8 +1,9 @@
+#include "parser/detail/write_common.h"
+
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "parser/detail/write_common.h"
 #include "parser/node_table.h"
 
 namespace hanim::parser::detail {

@@ -25,8 +25,7 @@ bool endsWith(const std::string& s, std::string_view tail) {
 // Names that say the file is gzip-compressed: .gz, .x3dz, .x3dvz, .wrz.
 bool gzipName(const std::string& path) {
   std::string p = lower(path);
-  return endsWith(p, ".gz") || endsWith(p, ".x3dz") || endsWith(p, ".x3dvz") ||
-         endsWith(p, ".wrz");
+  return endsWith(p, ".gz") || endsWith(p, ".x3dz") || endsWith(p, ".x3dvz") || endsWith(p, ".wrz");
 }
 
 bool gzipCompress(std::string_view in, std::string& out) {
@@ -50,9 +49,12 @@ bool gzipCompress(std::string_view in, std::string& out) {
 std::string writeScene(const Scene& scene, Encoding encoding, Diagnostics& diagnostics,
                        const WriteOptions& options) {
   switch (encoding) {
-    case Encoding::Xml: return detail::writeXml(scene, diagnostics, options);
-    case Encoding::Classic: return detail::writeClassic(scene, false, diagnostics, options);
-    case Encoding::Vrml97: return detail::writeClassic(scene, true, diagnostics, options);
+    case Encoding::Xml:
+      return detail::writeXml(scene, diagnostics, options);
+    case Encoding::Classic:
+      return detail::writeClassic(scene, false, diagnostics, options);
+    case Encoding::Vrml97:
+      return detail::writeClassic(scene, true, diagnostics, options);
   }
   return {};
 }

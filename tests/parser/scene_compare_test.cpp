@@ -50,8 +50,9 @@ TEST_CASE("scenesEqual accepts equal scenes built separately") {
 TEST_CASE("scenesEqual names the first differing value with its path") {
   std::string why;
   CHECK_FALSE(scenesEqual(humanoid(true), humanoid(true, 4), &why));
-  CHECK(why == "Scene/Transform[DEF=hips]/children[0]/Shape/geometry/Box[DEF=B]: "
-               "field 'size' 1 2 3 vs 1 2 4");
+  CHECK(why ==
+        "Scene/Transform[DEF=hips]/children[0]/Shape/geometry/Box[DEF=B]: "
+        "field 'size' 1 2 3 vs 1 2 4");
 }
 
 TEST_CASE("scenesEqual tells a USE from a copy with the same values") {

@@ -23,8 +23,9 @@ Scene sharedBoxScene() {
   NodePtr box = set(node("Box", "B"), "size", nums(T::SFVec3f, {1, 2, 3}));
   NodePtr t = node("Transform", "T");
   set(t, "translation", nums(T::SFVec3f, {0.5, -1, 2e-7}));
-  set(t, "children", kids(T::MFNode, {set(node("Shape"), "geometry", kids(T::SFNode, {box})),
-                                      set(node("Shape"), "geometry", kids(T::SFNode, {box}))}));
+  set(t, "children",
+      kids(T::MFNode, {set(node("Shape"), "geometry", kids(T::SFNode, {box})),
+                       set(node("Shape"), "geometry", kids(T::SFNode, {box}))}));
   add(s, t);
   add(s, Route{"T", "translation_changed", "T", "set_translation", {}});
   return s;
@@ -181,7 +182,8 @@ TEST_CASE("the classic writer writes PROTO, instances with IS, EXTERNPROTO and S
     Diagnostics w;
     std::string vrml = writeScene(s, Encoding::Vrml97, w);
     CHECK(vrml.rfind("#VRML V2.0 utf8\nPROTO Joint [\n  exposedField SFVec3f pos 0 0 0\n"
-                     "  eventIn SFBool go\n  field MFNode kids [ ]\n]\n", 0) == 0);
+                     "  eventIn SFBool go\n  field MFNode kids [ ]\n]\n",
+                     0) == 0);
     CHECK(vrml.find("    eventIn SFBool go IS go\n    field SFFloat k 2\n") != std::string::npos);
     CHECK(vrml.find("  exposedField SFFloat x\n") != std::string::npos);
     CHECK(vrml.find("IMPORT I.exported AS local\nEXPORT J\n") != std::string::npos);

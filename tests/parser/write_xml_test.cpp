@@ -26,8 +26,8 @@ TEST_CASE("the XML writer writes nodes as elements with DEF first and USE after"
   NodePtr box = set(node("Box", "B"), "size", nums(T::SFVec3f, {1, 2, 3}));
   NodePtr t = node("Transform", "T");
   set(t, "translation", nums(T::SFVec3f, {1, 2, 3}));
-  set(t, "children", kids(T::MFNode, {set(node("Shape"), "geometry", kids(T::SFNode, {box})),
-                                      box}));
+  set(t, "children",
+      kids(T::MFNode, {set(node("Shape"), "geometry", kids(T::SFNode, {box})), box}));
   add(s, t);
   add(s, Route{"T", "translation_changed", "T", "set_translation", {}});
   Diagnostics d;
@@ -168,26 +168,26 @@ TEST_CASE("the XML writer writes containerField only where it cannot be inferred
   NodePtr g = node("Group");
   set(g, "metadata", kids(T::SFNode, {meta}));  // the node table's default for it is 'value'
   NodePtr faces = set(node("IndexedFaceSet"), "coord", kids(T::SFNode, {node("Coordinate")}));
-  set(g, "children", kids(T::MFNode, {u, v, set(node("Shape"), "geometry", kids(T::SFNode, {faces}))}));
+  set(g, "children",
+      kids(T::MFNode, {u, v, set(node("Shape"), "geometry", kids(T::SFNode, {faces}))}));
   set(g, "extra", kids(T::MFNode, {node("Shape")}));
   add(s, g);
   Diagnostics d;
-  CHECK(writeScene(s, Encoding::Xml, d) ==
-        std::string(kHeader33) +
-            "  <Scene>\n"
-            "    <Group>\n"
-            "      <MetadataString containerField='metadata'/>\n"
-            "      <Gadget speed='3'/>\n"
-            "      <Widget containerField='children'/>\n"
-            "      <Shape>\n"
-            "        <IndexedFaceSet>\n"
-            "          <Coordinate/>\n"
-            "        </IndexedFaceSet>\n"
-            "      </Shape>\n"
-            "      <Shape containerField='extra'/>\n"
-            "    </Group>\n"
-            "  </Scene>\n"
-            "</X3D>\n");
+  CHECK(writeScene(s, Encoding::Xml, d) == std::string(kHeader33) +
+                                               "  <Scene>\n"
+                                               "    <Group>\n"
+                                               "      <MetadataString containerField='metadata'/>\n"
+                                               "      <Gadget speed='3'/>\n"
+                                               "      <Widget containerField='children'/>\n"
+                                               "      <Shape>\n"
+                                               "        <IndexedFaceSet>\n"
+                                               "          <Coordinate/>\n"
+                                               "        </IndexedFaceSet>\n"
+                                               "      </Shape>\n"
+                                               "      <Shape containerField='extra'/>\n"
+                                               "    </Group>\n"
+                                               "  </Scene>\n"
+                                               "</X3D>\n");
 }
 
 TEST_CASE("the XML writer writes the version asked for, and 3.3 for a VRML97 scene") {

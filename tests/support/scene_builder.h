@@ -36,7 +36,8 @@ inline const parser::NodeTypeInfo* infoFor(std::string_view type, bool vrml97) {
   for (const parser::NodeTypeInfo& i : infos)
     if (i.name == type) return &i;
   names.emplace_back(type);
-  infos.push_back(parser::NodeTypeInfo{names.back(), "Test", 1, defaultContainer(type), {}, vrml97});
+  infos.push_back(
+      parser::NodeTypeInfo{names.back(), "Test", 1, defaultContainer(type), {}, vrml97});
   return &infos.back();
 }
 
@@ -103,11 +104,15 @@ inline parser::FieldDecl decl(parser::AccessType a, FieldType t, const std::stri
   d.type = t;
   d.name = name;
   d.hasValue = v.has_value();
-  if (v) d.value = std::move(*v);
-  else d.value.type = t;
+  if (v)
+    d.value = std::move(*v);
+  else
+    d.value.type = t;
   return d;
 }
 
-inline void add(parser::Scene& s, parser::Statement st) { s.body.statements.push_back(std::move(st)); }
+inline void add(parser::Scene& s, parser::Statement st) {
+  s.body.statements.push_back(std::move(st));
+}
 
 }  // namespace hanim::test
