@@ -5,7 +5,7 @@
 #include "parser/detail/write_common.h"
 #include "parser/node_table.h"
 
-namespace hanim::parser::detail {
+namespace hanim::parser::detail::writer {
 namespace {
 
 constexpr std::size_t kWrapColumn = 100;
@@ -379,4 +379,4 @@ std::string writeClassic(const Scene& scene, bool vrml97, Diagnostics& diagnosti
   return ClassicWriter(ctx, vrml97).run();
 }
 
-}  // namespace hanim::parser::detail
+}  // namespace hanim::parser::detail::writer

@@ -6,7 +6,7 @@
 
 #include "parser/node_table.h"
 
-namespace hanim::parser::detail {
+namespace hanim::parser::detail::writer {
 namespace {
 
 struct RefCounter {
@@ -99,4 +99,4 @@ std::string x3dVersionFor(const Scene& scene, const WriteOptions& options) {
   return "3.3";
 }
 
-}  // namespace hanim::parser::detail
+}  // namespace hanim::parser::detail::writer

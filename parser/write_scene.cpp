@@ -50,11 +50,11 @@ std::string writeScene(const Scene& scene, Encoding encoding, Diagnostics& diagn
                        const WriteOptions& options) {
   switch (encoding) {
     case Encoding::Xml:
-      return detail::writeXml(scene, diagnostics, options);
+      return detail::writer::writeXml(scene, diagnostics, options);
     case Encoding::Classic:
-      return detail::writeClassic(scene, false, diagnostics, options);
+      return detail::writer::writeClassic(scene, false, diagnostics, options);
     case Encoding::Vrml97:
-      return detail::writeClassic(scene, true, diagnostics, options);
+      return detail::writer::writeClassic(scene, true, diagnostics, options);
   }
   return {};
 }

@@ -5,7 +5,7 @@
 #include "parser/detail/write_common.h"
 #include "parser/node_table.h"
 
-namespace hanim::parser::detail {
+namespace hanim::parser::detail::writer {
 namespace {
 
 // Attribute values are delimited by '. Line breaks and tabs become character references because
@@ -362,4 +362,4 @@ std::string writeXml(const Scene& scene, Diagnostics& diagnostics, const WriteOp
   return XmlWriter(ctx).run();
 }
 
-}  // namespace hanim::parser::detail
+}  // namespace hanim::parser::detail::writer

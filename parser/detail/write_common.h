@@ -11,7 +11,7 @@
 #include "parser/scene.h"
 #include "parser/write.h"
 
-namespace hanim::parser::detail {
+namespace hanim::parser::detail::writer {
 
 // DEF names for every node that must carry one: its own name, or a generated "_shared<N>" when
 // a hand-built scene shares a node without naming it (sharing must survive the write).
@@ -66,4 +66,4 @@ std::string writeClassic(const Scene& scene, bool vrml97, Diagnostics& diagnosti
                          const WriteOptions& options);
 std::string writeXml(const Scene& scene, Diagnostics& diagnostics, const WriteOptions& options);
 
-}  // namespace hanim::parser::detail
+}  // namespace hanim::parser::detail::writer
