@@ -276,7 +276,7 @@ class ClassicWriter {
     out_ += '[';
     // A trailing partial tuple (not from a valid read) is still written, not dropped.
     for (std::size_t i = 0; i < v.numbers.size(); i += c) {
-      if (i) out_ += ',';
+      if (i && c > 1) out_ += ',';  // commas only where they group tuples
       separator(depth);
       element(v, t, i, c);
     }

@@ -68,7 +68,8 @@ std::string valueText(const FieldValue& v) {
     return out;
   }
   std::size_t c = static_cast<std::size_t>(componentCount(t));
-  if (c == 0 || !isMultiple(t)) {  // SF values and images: one run of numbers
+  // SF values, images and MF values of single numbers: one run; tuples apart by commas.
+  if (c <= 1 || !isMultiple(t)) {
     appendNumbers(out, v, 0, v.numbers.size());
     return out;
   }

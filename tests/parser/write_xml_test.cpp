@@ -81,7 +81,7 @@ TEST_CASE("the XML writer spells values and escapes attribute text") {
   CHECK(text.find("    <Thing b='false' bs='true false' "
                   "s='it&apos;s &lt;x&gt; &amp; \"y\"&#10;z' "
                   "ss='\"say \\\"hi\\\"\" \"back\\\\slash\" \"O&apos;Neil\"' "
-                  "v='1 2 3, 4 5 6' f='0.1, 0.2' img='1 1 3 16711680' "
+                  "v='1 2 3, 4 5 6' f='0.1 0.2' img='1 1 3 16711680' "
                   "u='\"raw\" &amp; &lt;text&gt;'/>\n") != std::string::npos);
 }
 
