@@ -101,10 +101,27 @@ class ClassicWriter {
     if (vrml97_) {
       out_ = "#VRML V2.0 utf8\n";
       bool fromX3d = s.encoding != Encoding::Vrml97;
-      if (fromX3d && !s.profile.empty()) cannot({}, "the profile '" + s.profile + "'");
-      for (const Component& c : s.components) cannot(c.loc, "COMPONENT " + c.name);
-      for (const Unit& u : s.units) cannot(u.loc, "UNIT " + u.category);
-      for (const Meta& m : s.metas) cannot(m.loc, "META " + quoted(m.name));
+      // The X3D header statements are kept as comments, for the human reader.
+      if (fromX3d && !s.profile.empty()) {
+        cannot({}, "the profile '" + s.profile + "'");
+        out_ += "# PROFILE " + s.profile + "\n";
+      }
+      for (const Component& c : s.components) {
+        cannot(c.loc, "COMPONENT " + c.name);
+        out_ += "# COMPONENT " + c.name + ":" + std::to_string(c.level) + "\n";
+      }
+      for (const Unit& u : s.units) {
+        cannot(u.loc, "UNIT " + u.category);
+        out_ +=
+            "# UNIT " + u.category + " " + u.name + " " + formatNumber(u.conversionFactor) + "\n";
+      }
+      for (const Meta& m : s.metas) {
+        cannot(m.loc, "META " + quoted(m.name));
+        std::string content = m.content;
+        for (char& c : content)
+          if (c == '\n' || c == '\r') c = ' ';  // a comment ends at the line break
+        out_ += "# META " + quoted(m.name) + " " + quoted(content) + "\n";
+      }
     } else {
       out_ = "#X3D V" + x3dVersionFor(s, ctx_.options) + " utf8\n";
       out_ += "PROFILE " + (s.profile.empty() ? std::string("Immersive") : s.profile) + "\n";
@@ -134,12 +151,21 @@ class ClassicWriter {
       } else if (const Route* r = std::get_if<Route>(&st)) {
         out_ += "ROUTE " + r->fromNode + "." + r->fromField + " TO " + r->toNode + "." + r->toField;
       } else if (const Import* im = std::get_if<Import>(&st)) {
-        if (vrml97_) cannot(im->loc, "IMPORT " + im->inlineDef + "." + im->exportedName);
+        // VRML97 readers reject IMPORT/EXPORT, so there they become comments: the file stays
+        // readable and the statement stays visible (with a warning).
+        if (vrml97_) {
+          cannot(im->loc,
+                 "IMPORT " + im->inlineDef + "." + im->exportedName + " (written as a comment)");
+          out_ += "# ";
+        }
         // AS is required by the classic grammar; an omitted one means the exported name.
         out_ += "IMPORT " + im->inlineDef + "." + im->exportedName + " AS " +
                 (im->as.empty() ? im->exportedName : im->as);
       } else if (const Export* ex = std::get_if<Export>(&st)) {
-        if (vrml97_) cannot(ex->loc, "EXPORT " + ex->localDef);
+        if (vrml97_) {
+          cannot(ex->loc, "EXPORT " + ex->localDef + " (written as a comment)");
+          out_ += "# ";
+        }
         out_ += "EXPORT " + ex->localDef;
         if (!ex->as.empty()) out_ += " AS " + ex->as;
       }

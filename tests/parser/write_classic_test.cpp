@@ -181,12 +181,14 @@ TEST_CASE("the classic writer writes PROTO, instances with IS, EXTERNPROTO and S
   SUBCASE("VRML97 uses its keywords and warns about what it cannot express") {
     Diagnostics w;
     std::string vrml = writeScene(s, Encoding::Vrml97, w);
-    CHECK(vrml.rfind("#VRML V2.0 utf8\nPROTO Joint [\n  exposedField SFVec3f pos 0 0 0\n"
+    CHECK(vrml.rfind("#VRML V2.0 utf8\n# PROFILE Immersive\n# COMPONENT HAnim:1\n"
+                     "# UNIT length centimetres 0.01\n# META \"title\" \"a \\\"test\\\"\"\n"
+                     "PROTO Joint [\n  exposedField SFVec3f pos 0 0 0\n"
                      "  eventIn SFBool go\n  field MFNode kids [ ]\n]\n",
                      0) == 0);
     CHECK(vrml.find("    eventIn SFBool go IS go\n    field SFFloat k 2\n") != std::string::npos);
     CHECK(vrml.find("  exposedField SFFloat x\n") != std::string::npos);
-    CHECK(vrml.find("IMPORT I.exported AS local\nEXPORT J\n") != std::string::npos);
+    CHECK(vrml.find("# IMPORT I.exported AS local\n# EXPORT J\n") != std::string::npos);
     // profile, COMPONENT, UNIT, META, IMPORT, EXPORT
     int count = 0;
     for (const Diagnostic& x : w.all()) {
