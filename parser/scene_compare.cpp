@@ -92,13 +92,21 @@ class Comparer {
     return true;
   }
 
-  bool body(const Body& a, const Body& b, const std::string& path) {
-    if (a.statements.size() != b.statements.size())
-      return fail(path, std::to_string(a.statements.size()) + " statements vs " +
-                            std::to_string(b.statements.size()));
-    for (std::size_t i = 0; i < a.statements.size(); ++i) {
-      const Statement& sa = a.statements[i];
-      const Statement& sb = b.statements[i];
+  // NULL root statements mean nothing (the classic reader drops them, X_ITE's XML keeps them).
+  static std::vector<const Statement*> meaningful(const Body& body) {
+    std::vector<const Statement*> out;
+    for (const Statement& s : body.statements)
+      if (const NodePtr* n = std::get_if<NodePtr>(&s); !n || *n) out.push_back(&s);
+    return out;
+  }
+
+  bool body(const Body& ba, const Body& bb, const std::string& path) {
+    std::vector<const Statement*> a = meaningful(ba), b = meaningful(bb);
+    if (a.size() != b.size())
+      return fail(path, std::to_string(a.size()) + " statements vs " + std::to_string(b.size()));
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const Statement& sa = *a[i];
+      const Statement& sb = *b[i];
       if (sa.index() != sb.index())
         return fail(path,
                     "statement " + std::to_string(i + 1) + ": " + kind(sa) + " vs " + kind(sb));

@@ -142,6 +142,8 @@ class ClassicWriter {
   void body(const Body& b, Scope& scope, int depth) {
     bool first = true;
     for (const Statement& st : b.statements) {
+      // A NULL root statement means nothing (readers drop it): not written.
+      if (const NodePtr* n = std::get_if<NodePtr>(&st); n && !*n) continue;
       if (!first || depth > 0) newline(depth);
       first = false;
       if (const NodePtr* n = std::get_if<NodePtr>(&st)) {
@@ -151,21 +153,14 @@ class ClassicWriter {
       } else if (const Route* r = std::get_if<Route>(&st)) {
         out_ += "ROUTE " + r->fromNode + "." + r->fromField + " TO " + r->toNode + "." + r->toField;
       } else if (const Import* im = std::get_if<Import>(&st)) {
-        // VRML97 readers reject IMPORT/EXPORT, so there they become comments: the file stays
-        // readable and the statement stays visible (with a warning).
-        if (vrml97_) {
-          cannot(im->loc,
-                 "IMPORT " + im->inlineDef + "." + im->exportedName + " (written as a comment)");
-          out_ += "# ";
-        }
+        // Written as in X3D even in VRML97 (with a warning): ROUTEs and USEs may name the
+        // imported node, and a reader that accepts X3D statements then reads the same scene.
+        if (vrml97_) cannot(im->loc, "IMPORT " + im->inlineDef + "." + im->exportedName);
         // AS is required by the classic grammar; an omitted one means the exported name.
         out_ += "IMPORT " + im->inlineDef + "." + im->exportedName + " AS " +
                 (im->as.empty() ? im->exportedName : im->as);
       } else if (const Export* ex = std::get_if<Export>(&st)) {
-        if (vrml97_) {
-          cannot(ex->loc, "EXPORT " + ex->localDef + " (written as a comment)");
-          out_ += "# ";
-        }
+        if (vrml97_) cannot(ex->loc, "EXPORT " + ex->localDef);
         out_ += "EXPORT " + ex->localDef;
         if (!ex->as.empty()) out_ += " AS " + ex->as;
       }
@@ -346,7 +341,7 @@ class ClassicWriter {
     }
     const Node& n = *np;
     const std::string& def = ctx_.defs.of(n);
-    if (!def.empty() && scope.written.count(&n)) {
+    if (!def.empty() && (scope.written.count(&n) || isImportedReference(n))) {
       out_ += "USE " + def;
       return;
     }

@@ -158,7 +158,7 @@ class XmlWriter {
   void body(const Body& b, Scope& scope, int depth) {
     for (const Statement& st : b.statements) {
       if (const NodePtr* n = std::get_if<NodePtr>(&st)) {
-        if (*n) node(*n, nullptr, scope, depth);
+        if (*n) node(*n, nullptr, scope, depth);  // a NULL root statement means nothing
       } else if (const auto* p = std::get_if<std::shared_ptr<ProtoDecl>>(&st)) {
         if (*p) proto(**p, scope, depth);
       } else if (const Route* r = std::get_if<Route>(&st)) {
@@ -241,8 +241,7 @@ class XmlWriter {
       return;
     }
     out_ += ">";
-    for (const NodePtr& c : f.value.nodes)
-      if (c) node(c, nullptr, scope, depth + 1);
+    for (const NodePtr& c : f.value.nodes) node(c, nullptr, scope, depth + 1);
     newline(depth);
     out_ += "</field>";
   }
@@ -263,30 +262,42 @@ class XmlWriter {
     if (needed) attr("containerField", *field);
   }
 
+  // The element name; a reference to an IMPORTed node has no type of its own, and the reader
+  // ignores the element name of a USE, so it is named after its type info or as a Group.
+  static std::string_view elementName(const Node& n, bool proto) {
+    if (proto) return "ProtoInstance";
+    if (!n.type.empty()) return n.type;
+    return n.info ? n.info->name : std::string_view("Group");
+  }
   void open(const Node& n, bool proto) {
     out_ += '<';
-    if (proto) {
-      out_ += "ProtoInstance";
-      attr("name", n.type);
-    } else {
-      out_ += n.type;
-    }
+    out_ += elementName(n, proto);
+    if (proto) attr("name", n.type);
   }
   void close(const Node& n, bool proto) {
     out_ += "</";
-    out_ += proto ? std::string_view("ProtoInstance") : std::string_view(n.type);
+    out_ += elementName(n, proto);
     out_ += '>';
   }
 
   // `field`: the containing field of a node child, nullptr at the top of a body or inside
   // <field>/<fieldValue>, where no containerField is needed.
   void node(const NodePtr& np, const std::string* field, Scope& scope, int depth) {
+    if (!np) {
+      // An empty slot of an MFNode list, in X_ITE's spelling (the XML reader accepts it); its
+      // containerField is always given since there is no node type to infer it from.
+      newline(depth);
+      out_ += "<NULL";
+      if (field) attr("containerField", *field);
+      out_ += "/>";
+      return;
+    }
     const Node& n = *np;
     bool proto = isProtoInstance(n, scope);
     const std::string& def = ctx_.defs.of(n);
     newline(depth);
     open(n, proto);
-    if (!def.empty() && scope.written.count(&n)) {
+    if (!def.empty() && (scope.written.count(&n) || isImportedReference(n))) {
       attr("USE", def);
       containerField(n, proto, field);
       out_ += "/>";
@@ -327,8 +338,7 @@ class XmlWriter {
       if (proto) {
         fieldValue(f, scope, depth + 1);
       } else if (isNodeType(f.value.type)) {
-        for (const NodePtr& c : f.value.nodes)
-          if (c) node(c, &f.name, scope, depth + 1);
+        for (const NodePtr& c : f.value.nodes) node(c, &f.name, scope, depth + 1);
       }
     }
     newline(depth);
@@ -349,8 +359,7 @@ class XmlWriter {
       return;
     }
     out_ += '>';
-    for (const NodePtr& c : f.value.nodes)
-      if (c) node(c, nullptr, scope, depth + 1);
+    for (const NodePtr& c : f.value.nodes) node(c, nullptr, scope, depth + 1);
     newline(depth);
     out_ += "</fieldValue>";
   }

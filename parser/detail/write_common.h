@@ -36,6 +36,10 @@ struct Scope {
 // built-in type and a PROTO of that name was declared before it.
 bool isProtoInstance(const Node& n, const Scope& scope);
 
+// A node the readers made for a USE of an IMPORTed name: no type, only the name. It is always
+// written as USE (never DEF), wherever it first appears.
+inline bool isImportedReference(const Node& n) { return n.type.empty() && !n.def.empty(); }
+
 // Node type info from the node, or the node table when a hand-built node carries none.
 const NodeTypeInfo* typeInfo(const Node& n);
 

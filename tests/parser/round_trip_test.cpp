@@ -43,16 +43,6 @@ std::string copyName(const fs::path& original, Encoding e) {
   return (original.parent_path() / (original.stem().string() + ".roundtrip" + ext)).string();
 }
 
-// VRML97 has no IMPORT/EXPORT: the writer keeps them as comments (with a warning), so the scene
-// read back lacks them. This is the original without them.
-Scene withoutImportExport(const Scene& scene) {
-  Scene out = scene;
-  std::erase_if(out.body.statements, [](const Statement& s) {
-    return std::holds_alternative<Import>(s) || std::holds_alternative<Export>(s);
-  });
-  return out;
-}
-
 void checkFile(const fs::path& path) {
   CAPTURE(path.string());
   ReadResult original = readScene(path.string());
@@ -65,9 +55,7 @@ void checkFile(const fs::path& path) {
     ReadResult back = readSceneFromMemory(text, copyName(path, e));
     CHECK_MESSAGE(back.ok(), firstErrors(back.diagnostics));
     std::string why;
-    const Scene expected =
-        e == Encoding::Vrml97 ? withoutImportExport(original.scene) : original.scene;
-    CHECK_MESSAGE(scenesEqual(expected, back.scene, &why), why);
+    CHECK_MESSAGE(scenesEqual(original.scene, back.scene, &why), why);
     // Writing what was read back gives the same text: the output is a fixed point.
     Diagnostics wd2;
     CHECK(writeScene(back.scene, e, wd2) == text);

@@ -162,3 +162,17 @@ TEST_CASE("scenesEqual compares statements in order, and the header only when as
   CHECK_FALSE(scenesEqual(a, b, &why));
   CHECK(why == "Scene: statement 3: ROUTE vs EXPORT");
 }
+
+TEST_CASE("scenesEqual ignores NULL root statements but not NULL slots in MFNode lists") {
+  Scene a, b;
+  a.body.statements.push_back(NodePtr());
+  add(a, node("Group"));
+  add(b, node("Group"));
+  CHECK(scenesEqual(a, b));
+  Scene c, e;
+  add(c, set(node("Group"), "children", kids(T::MFNode, {node("Shape"), nullptr})));
+  add(e, set(node("Group"), "children", kids(T::MFNode, {node("Shape"), node("Shape")})));
+  std::string why;
+  CHECK_FALSE(scenesEqual(c, e, &why));
+  CHECK(why == "Scene/Group/children[1]: NULL vs a node");
+}

@@ -188,7 +188,7 @@ TEST_CASE("the classic writer writes PROTO, instances with IS, EXTERNPROTO and S
                      0) == 0);
     CHECK(vrml.find("    eventIn SFBool go IS go\n    field SFFloat k 2\n") != std::string::npos);
     CHECK(vrml.find("  exposedField SFFloat x\n") != std::string::npos);
-    CHECK(vrml.find("# IMPORT I.exported AS local\n# EXPORT J\n") != std::string::npos);
+    CHECK(vrml.find("IMPORT I.exported AS local\nEXPORT J\n") != std::string::npos);
     // profile, COMPONENT, UNIT, META, IMPORT, EXPORT
     int count = 0;
     for (const Diagnostic& x : w.all()) {

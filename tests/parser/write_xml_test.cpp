@@ -201,3 +201,35 @@ TEST_CASE("the XML writer writes the version asked for, and 3.3 for a VRML97 sce
   CHECK(writeScene(s, Encoding::Xml, d, o).find("version='4.1'") != std::string::npos);
   CHECK(writeScene(s, Encoding::Classic, d, o).rfind("#X3D V4.1 utf8\n", 0) == 0);
 }
+
+TEST_CASE("NULL slots and references to IMPORTed nodes are written in both syntaxes") {
+  Scene s;
+  auto imported = std::make_shared<Node>();  // what the readers make for USE of an IMPORT name
+  imported->def = "Box";
+  s.body.statements.push_back(NodePtr());  // a NULL root statement: not written
+  add(s, set(node("Group"), "children", kids(T::MFNode, {imported, nullptr, imported})));
+  add(s, Import{"I", "Box", "", {}});
+  Diagnostics d;
+  CHECK(writeScene(s, Encoding::Xml, d) ==
+        std::string(kHeader33) +
+            "  <Scene>\n"
+            "    <Group>\n"
+            "      <Group USE='Box'/>\n"
+            "      <NULL containerField='children'/>\n"
+            "      <Group USE='Box'/>\n"
+            "    </Group>\n"
+            "    <IMPORT inlineDEF='I' importedDEF='Box'/>\n"
+            "  </Scene>\n"
+            "</X3D>\n");
+  CHECK(writeScene(s, Encoding::Classic, d) ==
+        "#X3D V3.3 utf8\n"
+        "PROFILE Immersive\n"
+        "Group {\n"
+        "  children [\n"
+        "    USE Box\n"
+        "    NULL\n"
+        "    USE Box\n"
+        "  ]\n"
+        "}\n"
+        "IMPORT I.Box AS Box\n");
+}
