@@ -204,13 +204,9 @@ class Comparer {
     if (a->userFields.size() != b->userFields.size())
       return fail(path, std::to_string(a->userFields.size()) + " user fields vs " +
                             std::to_string(b->userFields.size()));
-    for (const FieldDecl& d : a->userFields) {
-      auto it = std::find_if(b->userFields.begin(), b->userFields.end(),
-                             [&](const FieldDecl& e) { return e.name == d.name; });
-      if (it == b->userFields.end())
-        return fail(path, "user field '" + d.name + "' only in the first scene");
-      if (!decl(d, *it, path, true)) return false;
-    }
+    // In order: both syntaxes keep declaration order, and a name may be declared twice.
+    for (std::size_t i = 0; i < a->userFields.size(); ++i)
+      if (!decl(a->userFields[i], b->userFields[i], path, true)) return false;
     return true;
   }
 

@@ -1,6 +1,7 @@
 // The classic writers: X3D classic (.x3dv) and VRML97 (.wrl) share the syntax; VRML97 differs in
 // its header, access-type keywords, a few field names, and in what it cannot express (warned).
 #include <string>
+#include <vector>
 
 #include "parser/detail/write_common.h"
 #include "parser/node_table.h"
@@ -180,6 +181,7 @@ class ClassicWriter {
                             "." + f.name);
     out_ += (p.external ? "EXTERNPROTO " : "PROTO ") + p.name + " [";
     for (const FieldDecl& f : p.interface) {
+      if (unknownType(f, p.name)) continue;
       newline(depth + 1);
       fieldDecl(f, !p.external, nullptr, scope, depth + 1);
     }
@@ -199,6 +201,15 @@ class ClassicWriter {
     body(p.body, inner, depth + 1);
     newline(depth);
     out_ += "}";
+  }
+
+  // A declaration whose type the reader did not know (an extension such as SFQuaternion) keeps
+  // no type name, and classic syntax cannot declare a field without one: left out, warned.
+  bool unknownType(const FieldDecl& f, const std::string& owner) {
+    if (f.type != FieldType::Unknown) return false;
+    ctx_.warn("classic-cannot-express", f.loc,
+              "the field " + owner + "." + f.name + " has an unknown type; it is not written");
+    return true;
   }
 
   // `access type name value` (or `... IS protoField`). A declaration that must have a value in
@@ -360,7 +371,25 @@ class ClassicWriter {
       ctx_.checkFinite(f.value, n.type + "." + f.name, f.loc);
       value(f.value, f.value.type, scope, depth + 1);
     }
-    for (const FieldDecl& f : n.userFields) {
+    // Classic syntax puts a user field's IS in its declaration. Each connection goes to one
+    // declaration of that name, preferring one without a value: X_ITE declares an inputOutput
+    // field twice, once with IS and once with its initial value.
+    std::vector<const IsConnection*> declIs(n.userFields.size(), nullptr);
+    std::vector<bool> connectionDone(n.is.size(), false);
+    for (std::size_t c = 0; c < n.is.size(); ++c) {
+      std::size_t pick = n.userFields.size();
+      for (std::size_t i = 0; i < n.userFields.size(); ++i) {
+        const FieldDecl& f = n.userFields[i];
+        if (f.name != n.is[c].nodeField || declIs[i]) continue;
+        if (pick == n.userFields.size() || (n.userFields[pick].hasValue && !f.hasValue)) pick = i;
+      }
+      if (pick == n.userFields.size()) continue;
+      declIs[pick] = &n.is[c];
+      connectionDone[c] = true;
+    }
+    for (std::size_t i = 0; i < n.userFields.size(); ++i) {
+      const FieldDecl& f = n.userFields[i];
+      if (unknownType(f, n.type)) continue;  // its IS connection, if any, goes with it
       if (vrml97_) {
         if (!inVrml97(f.type))
           cannot(f.loc, "the field type " + std::string(fieldTypeName(f.type)) + " of " + n.type +
@@ -370,18 +399,13 @@ class ClassicWriter {
       }
       newline(depth + 1);
       empty = false;
-      const std::string* target = nullptr;
-      for (const IsConnection& c : n.is)
-        if (c.nodeField == f.name) target = &c.protoField;
-      fieldDecl(f, true, target, scope, depth + 1);
+      fieldDecl(f, true, declIs[i] ? &declIs[i]->protoField : nullptr, scope, depth + 1);
     }
-    for (const IsConnection& c : n.is) {
-      bool onUserField = false;
-      for (const FieldDecl& f : n.userFields) onUserField = onUserField || f.name == c.nodeField;
-      if (onUserField) continue;
+    for (std::size_t c = 0; c < n.is.size(); ++c) {
+      if (connectionDone[c]) continue;
       newline(depth + 1);
       empty = false;
-      out_ += fieldName(n, proto, c.nodeField) + " IS " + c.protoField;
+      out_ += fieldName(n, proto, n.is[c].nodeField) + " IS " + n.is[c].protoField;
     }
     if (empty) {
       out_ += " }";

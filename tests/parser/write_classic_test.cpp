@@ -282,3 +282,33 @@ TEST_CASE("the classic writer wraps long MF values and warns about non-finite nu
   REQUIRE(d.find("non-finite-number") != nullptr);
   CHECK(d.find("non-finite-number")->message.find("Coordinate.nan") != std::string::npos);
 }
+
+TEST_CASE("the classic writer puts each IS in one declaration and leaves out unknown types") {
+  Scene s;
+  auto p = std::make_shared<ProtoDecl>();
+  p->name = "P";
+  p->interface.push_back(decl(A::InputOutput, T::SFFloat, "userIn", nums(T::SFFloat, {0})));
+  p->interface.push_back(decl(A::InitializeOnly, T::Unknown, "q"));
+  NodePtr script = node("Script");
+  // X_ITE's initializable reference: the same inputOutput field with IS and with a value.
+  script->userFields.push_back(decl(A::InputOutput, T::SFFloat, "in"));
+  script->userFields.push_back(decl(A::InputOutput, T::SFFloat, "in", nums(T::SFFloat, {1})));
+  script->is.push_back({"in", "userIn", {}});
+  p->body.statements.push_back(script);
+  add(s, p);
+  Diagnostics d;
+  CHECK(writeScene(s, Encoding::Classic, d) ==
+        "#X3D V3.3 utf8\n"
+        "PROFILE Immersive\n"
+        "PROTO P [\n"
+        "  inputOutput SFFloat userIn 0\n"
+        "]\n"
+        "{\n"
+        "  Script {\n"
+        "    inputOutput SFFloat in IS userIn\n"
+        "    inputOutput SFFloat in 1\n"
+        "  }\n"
+        "}\n");
+  REQUIRE(d.find("classic-cannot-express") != nullptr);
+  CHECK(d.find("classic-cannot-express")->message.find("P.q") != std::string::npos);
+}
