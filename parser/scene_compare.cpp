@@ -178,15 +178,27 @@ class Comparer {
       if (!emptyNodeField(f)) fa.push_back(&f);
     for (const Field& f : b->fields)
       if (!emptyNodeField(f)) fb.push_back(&f);
-    for (const Field* f : fa) {
-      auto it =
-          std::find_if(fb.begin(), fb.end(), [&](const Field* g) { return g->name == f->name; });
-      if (it == fb.end()) return fail(path, "field '" + f->name + "' only in the first scene");
-      if (!value(f->value, (*it)->value, path, f->name)) return false;
+    // A set keyed by name, with multiplicity: a field given twice (X_ITE's unknown fields)
+    // pairs its k-th occurrence with the other scene's k-th one.
+    auto nth = [](const std::vector<const Field*>& fields, const std::string& name,
+                  std::size_t k) -> const Field* {
+      for (const Field* f : fields)
+        if (f->name == name && k-- == 0) return f;
+      return nullptr;
+    };
+    auto occurrence = [](const std::vector<const Field*>& fields, std::size_t i) {
+      std::size_t k = 0;
+      for (std::size_t j = 0; j < i; ++j) k += fields[j]->name == fields[i]->name;
+      return k;
+    };
+    for (std::size_t i = 0; i < fa.size(); ++i) {
+      const Field* g = nth(fb, fa[i]->name, occurrence(fa, i));
+      if (!g) return fail(path, "field '" + fa[i]->name + "' only in the first scene");
+      if (!value(fa[i]->value, g->value, path, fa[i]->name)) return false;
     }
-    for (const Field* g : fb)
-      if (std::none_of(fa.begin(), fa.end(), [&](const Field* f) { return f->name == g->name; }))
-        return fail(path, "field '" + g->name + "' only in the second scene");
+    for (std::size_t i = 0; i < fb.size(); ++i)
+      if (!nth(fa, fb[i]->name, occurrence(fb, i)))
+        return fail(path, "field '" + fb[i]->name + "' only in the second scene");
 
     auto connections = [](const Node& n) {
       std::vector<std::pair<std::string, std::string>> out;

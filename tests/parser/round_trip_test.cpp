@@ -43,6 +43,13 @@ std::string copyName(const fs::path& original, Encoding e) {
   return (original.parent_path() / (original.stem().string() + ".roundtrip" + ext)).string();
 }
 
+std::string withoutHeaderComments(std::string text) {
+  std::size_t first = text.find('\n') + 1;  // keep the #VRML / #X3D line
+  std::size_t end = first;
+  while (text.compare(end, 2, "# ") == 0) end = text.find('\n', end) + 1;
+  return text.erase(first, end - first);
+}
+
 void checkFile(const fs::path& path) {
   CAPTURE(path.string());
   ReadResult original = readScene(path.string());
@@ -56,9 +63,10 @@ void checkFile(const fs::path& path) {
     CHECK_MESSAGE(back.ok(), firstErrors(back.diagnostics));
     std::string why;
     CHECK_MESSAGE(scenesEqual(original.scene, back.scene, &why), why);
-    // Writing what was read back gives the same text: the output is a fixed point.
+    // Writing what was read back gives the same text: the output is a fixed point (but for the
+    // comments that keep an X3D header in VRML97, which the VRML97 scene no longer has).
     Diagnostics wd2;
-    CHECK(writeScene(back.scene, e, wd2) == text);
+    CHECK(withoutHeaderComments(writeScene(back.scene, e, wd2)) == withoutHeaderComments(text));
   }
 }
 

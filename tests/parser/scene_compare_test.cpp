@@ -176,3 +176,14 @@ TEST_CASE("scenesEqual ignores NULL root statements but not NULL slots in MFNode
   CHECK_FALSE(scenesEqual(c, e, &why));
   CHECK(why == "Scene/Group/children[1]: NULL vs a node");
 }
+
+TEST_CASE("scenesEqual pairs a field given twice occurrence by occurrence") {
+  Scene a, b, c;
+  add(a, set(set(unknownNode("Foo"), "s", raw("\"x\"")), "s", raw("[ \"a\" ]")));
+  add(b, set(set(unknownNode("Foo"), "s", raw("\"x\"")), "s", raw("[ \"a\" ]")));
+  add(c, set(set(unknownNode("Foo"), "s", raw("[ \"a\" ]")), "s", raw("\"x\"")));
+  CHECK(scenesEqual(a, b));
+  std::string why;
+  CHECK_FALSE(scenesEqual(a, c, &why));
+  CHECK(why == "Scene/Foo: field 's' '\"x\"' vs '[ \"a\" ]'");
+}
