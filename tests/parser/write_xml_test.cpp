@@ -210,17 +210,16 @@ TEST_CASE("NULL slots and references to IMPORTed nodes are written in both synta
   add(s, set(node("Group"), "children", kids(T::MFNode, {imported, nullptr, imported})));
   add(s, Import{"I", "Box", "", {}});
   Diagnostics d;
-  CHECK(writeScene(s, Encoding::Xml, d) ==
-        std::string(kHeader33) +
-            "  <Scene>\n"
-            "    <Group>\n"
-            "      <Group USE='Box'/>\n"
-            "      <NULL containerField='children'/>\n"
-            "      <Group USE='Box'/>\n"
-            "    </Group>\n"
-            "    <IMPORT inlineDEF='I' importedDEF='Box'/>\n"
-            "  </Scene>\n"
-            "</X3D>\n");
+  CHECK(writeScene(s, Encoding::Xml, d) == std::string(kHeader33) +
+                                               "  <Scene>\n"
+                                               "    <Group>\n"
+                                               "      <Group USE='Box'/>\n"
+                                               "      <NULL containerField='children'/>\n"
+                                               "      <Group USE='Box'/>\n"
+                                               "    </Group>\n"
+                                               "    <IMPORT inlineDEF='I' importedDEF='Box'/>\n"
+                                               "  </Scene>\n"
+                                               "</X3D>\n");
   CHECK(writeScene(s, Encoding::Classic, d) ==
         "#X3D V3.3 utf8\n"
         "PROFILE Immersive\n"
