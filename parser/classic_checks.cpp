@@ -94,12 +94,17 @@ void ClassicParser::finishScope(Scope& s) {
   for (auto& [name, uses] : s.forward) {
     const bool imported = s.imported.count(name) > 0;
     for (ForwardUse& fu : uses) {
-      s.dropped.insert(fu.placeholder.get());
+      // Kept as the XML reader keeps it, so that nothing is lost: one stand-in per name with no
+      // type and the name as DEF, which the writers write back as USE.
+      if (&fu != &uses.front()) {
+        s.resolved[fu.placeholder.get()] = uses.front().placeholder;
+      } else {
+        fu.placeholder->type.clear();
+        fu.placeholder->def = fu.name;
+      }
       if (imported)
         warning("use-imported", fu.loc,
-                "USE " + fu.name +
-                    " refers to an IMPORTed node; it is resolved at run time and "
-                    "not kept in the scene");
+                "USE " + fu.name + " refers to an IMPORTed node, resolved only at run time");
       else
         error("undefined-use", fu.loc,
               "USE " + fu.name + ": no node named '" + fu.name + "' is DEFined" +
@@ -176,6 +181,10 @@ void ClassicParser::replacePlaceholders(Scope& s) {
         continue;
       }
       Node* c = nodes[fr.index].get();
+      if (!c) {  // a NULL slot of an MFNode list
+        ++fr.index;
+        continue;
+      }
       int& cc = color[c];
       if (cc == 1) {
         error("use-cycle", fr.node->fields[fr.field].loc,
@@ -199,9 +208,10 @@ void ClassicParser::checkRoute(Scope& s, const PendingRoute& pr) {
     auto it = s.defs.find(std::string_view(nodeName));
     if (it == s.defs.end()) {
       if (s.imported.count(std::string_view(nodeName))) return;
-      error("route-unknown-node", nodeLoc,
-            "ROUTE: no node named '" + nodeName + "'" +
-                (s.proto ? " in the body of PROTO " + s.proto->name : std::string()));
+      // A warning, as in the XML reader: the scene is complete, only this ROUTE cannot connect.
+      warning("route-unknown-node", nodeLoc,
+              "ROUTE: no node named '" + nodeName + "'" +
+                  (s.proto ? " in the body of PROTO " + s.proto->name : std::string()));
       return;
     }
     const Node& n = *it->second;

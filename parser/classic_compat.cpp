@@ -29,8 +29,9 @@ std::string_view currentFieldName(std::string_view nodeType, std::string_view fi
 
 std::optional<FieldType> legacyFieldType(std::string_view nodeType, std::string_view x3dField,
                                          FileVersion v) {
-  // CADLayer.visible was an MFBool (one flag per child) before X3D 4.0.
-  if (!v.vrml97 && v.major < 4 && nodeType == "CADLayer" && x3dField == "visible")
+  // CADLayer.visible was an MFBool (one flag per child) before X3D 4.0. CADLayer is not a
+  // VRML97 node: in a VRML97 file it comes from an X3D 3 scene written as VRML97.
+  if ((v.vrml97 || v.major < 4) && nodeType == "CADLayer" && x3dField == "visible")
     return FieldType::MFBool;
   return std::nullopt;
 }

@@ -44,12 +44,12 @@ bool ClassicParser::parseFieldInBody(Node& node, const NodeTyping& ty, const Tok
     if (!fd) {
       std::string msg = std::string(ty.proto->external ? "EXTERNPROTO " : "PROTO ") +
                         ty.proto->name + " has no field '" + std::string(name) + "'";
-      if (!x3d_ || isIs) {
+      if (isIs) {
         error("unknown-field", nameTok.loc, msg);
         return skipUnknown();
       }
-      // X3D browsers warn and go on (x_ite-tests/unknowns.x3dv); keep the value as written
-      // so that writing the scene loses nothing.
+      // Browsers warn and go on (x_ite-tests/unknowns.x3dv); keep the value as written so
+      // that writing the scene (in any encoding) loses nothing.
       warning("unknown-field", nameTok.loc, msg + ": kept as written");
       Field f{std::string(name), {}, nameTok.loc};
       const bool ok = parseGenericValue(f.value, nameTok);
@@ -78,6 +78,15 @@ bool ClassicParser::parseFieldInBody(Node& node, const NodeTyping& ty, const Tok
           parseIs(node, nameTok, name, d.type, d.access, true);
           return true;
         }
+      }
+      if (isVendorField(ty.info->name, name) && !isIs) {
+        warning("vendor-field", nameTok.loc,
+                node.type + " has no field '" + std::string(name) +
+                    "' (a browser extension; kept as written)");
+        Field f{std::string(name), {}, nameTok.loc};
+        const bool ok = parseGenericValue(f.value, nameTok);
+        node.fields.push_back(std::move(f));
+        return ok;
       }
       if (ty.hanimAlias) {
         // H-Anim 1.x fields on a PROTO-less Joint/Humanoid: keep them as written.
@@ -140,15 +149,18 @@ bool ClassicParser::parseUserField(Node& node, const Token& accessTok, bool allo
   lastFieldName_ = nameTok.text;
   lastFieldLoc_ = nameTok.loc;
   std::optional<FieldType> ft = fieldTypeFromName(typeTok.text);
+  // As the XML reader: a warning, and the declaration is kept with its type name and its value
+  // as written (X_ITE's SFQuaternion).
   if (!ft)
-    error("unknown-field-type", typeTok.loc,
-          "unknown field type '" + std::string(typeTok.text) + "'");
+    warning("unknown-field-type", typeTok.loc,
+            "unknown field type '" + std::string(typeTok.text) + "': kept as written");
   if (!allowed)
     error("user-field-not-allowed", accessTok.loc,
           node.type + " cannot declare fields (only Script and shader nodes can)");
   FieldDecl d;
   d.access = acc;
   d.type = ft ? *ft : FieldType::Unknown;
+  if (!ft) d.typeName = std::string(typeTok.text);
   d.name = std::string(nameTok.text);
   d.loc = accessTok.loc;
   bool ok = true;

@@ -119,7 +119,8 @@ void ClassicParser::parseStatements(Scope& s, bool untilBrace) {
       // QuadSet), so X3D gets a warning.
       if (cf != "children" && cf != "value" && cf != "metadata") {
         std::string msg = n->type + " is not a child node type and cannot be a root node";
-        if (x3d_)
+        // X3D-only node types in a VRML97 file are already warned about; judge them as X3D.
+        if (x3d_ || !n->info->inVrml97)
           warning("non-child-root", n->loc, msg);
         else
           error("non-child-root", n->loc, msg);

@@ -41,11 +41,12 @@ void ClassicParser::parseInterface(ProtoDecl& proto, bool external) {
     FieldDecl d;
     d.access = *acc;
     d.type = ft ? *ft : FieldType::Unknown;
+    if (!ft) d.typeName = std::string(typeTok.text);
     d.name = std::string(nameTok.text);
     d.loc = accTok.loc;
     if (!ft)
-      error("unknown-field-type", typeTok.loc,
-            "unknown field type '" + std::string(typeTok.text) + "'");
+      warning("unknown-field-type", typeTok.loc,
+              "unknown field type '" + std::string(typeTok.text) + "': kept as written");
     if (proto.findField(d.name))
       error("duplicate-field", nameTok.loc,
             "field '" + d.name + "' is declared twice in the interface of " + proto.name);

@@ -228,7 +228,13 @@ bool ClassicParser::parseNodeField(FieldType type, FieldValue& v, const Token& n
   auto one = [&](bool inList) {
     const Token& t = lex_->peek();
     if (t.isId("NULL")) {
-      lex_->next();
+      Token nullTok = lex_->next();
+      // NULL inside an MFNode list is not X3D, but X_ITE writes and reads it (USE-NULL.x3d):
+      // kept as an empty slot, as the XML reader keeps <NULL/>.
+      if (inList) {
+        warning("null-in-list", nullTok.loc, "NULL in an MFNode list is kept as an empty slot");
+        v.nodes.push_back(nullptr);
+      }
       return true;
     }
     if (t.is(TokenKind::Identifier) && !isBoolWord(t.text) && t.text != "IS") {
@@ -307,7 +313,11 @@ bool ClassicParser::parseGenericValue(FieldValue& v, const Token& nameTok) {
       }
       if (t.text == "NULL" || t.text == "USE" || t.text == "DEF" ||
           lex_->peek(1).is(TokenKind::LBrace)) {
-        return parseNodeField(FieldType::SFNode, v, nameTok);
+        // The field's type is unknown: one node is kept as a list of one, as the XML reader
+        // keeps the child elements of an unknown field.
+        const bool ok = parseNodeField(FieldType::SFNode, v, nameTok);
+        v.type = FieldType::MFNode;
+        return ok;
       }
       [[fallthrough]];
     default:

@@ -55,4 +55,8 @@ std::string_view vrml97NameOfX3dField(std::string_view nodeType, std::string_vie
   return {};
 }
 
+bool isVendorField(std::string_view nodeType, std::string_view field) {
+  return nodeType == "FontStyle" && field == "renderType";  // H3D API
+}
+
 }  // namespace hanim::parser

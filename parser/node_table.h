@@ -38,4 +38,9 @@ std::string_view x3dNameOfVrml97Field(std::string_view nodeType, std::string_vie
 // The reverse, for the VRML97 writer; empty when not renamed.
 std::string_view vrml97NameOfX3dField(std::string_view nodeType, std::string_view x3dField);
 
+// Fields that browsers added to standard nodes and that real files use (H3D's
+// FontStyle.renderType in BoxMan.x3d): unknown to X3D, so readers keep them raw with a warning
+// instead of the unknown-field error.
+bool isVendorField(std::string_view nodeType, std::string_view field);
+
 }  // namespace hanim::parser

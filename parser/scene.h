@@ -55,6 +55,7 @@ struct FieldDecl {
   AccessType access = AccessType::InitializeOnly;
   FieldType type = FieldType::Unknown;
   std::string name;
+  std::string typeName;   // the type as written when `type` is Unknown (X_ITE's SFQuaternion)
   bool hasValue = false;  // interface fields of EXTERNPROTO, inputOnly and outputOnly have none
   FieldValue value;
   std::string appinfo, documentation;  // XML encoding extras, kept for round trips

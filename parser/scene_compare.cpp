@@ -36,6 +36,26 @@ std::string collapse(std::string_view raw) {
   return out;
 }
 
+// A raw value that is one quoted string with nothing else ("TEXTURE") is the same value as the
+// bare text an XML attribute carries (TEXTURE): the classic writer adds the quotes.
+std::string unquoteSingle(std::string text) {
+  if (text.size() >= 2 && text.front() == '"' && text.back() == '"') {
+    std::string inner;
+    for (std::size_t i = 1; i + 1 < text.size(); ++i) {
+      if (text[i] == '"') return text;  // several strings
+      if (text[i] == '\\' && i + 2 < text.size()) ++i;
+      inner += text[i];
+    }
+    return inner;
+  }
+  return text;
+}
+
+bool sameRaw(std::string_view a, std::string_view b) {
+  std::string ca = collapse(a), cb = collapse(b);
+  return ca == cb || unquoteSingle(ca) == unquoteSingle(cb);
+}
+
 bool sameNumber(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
 std::string summary(const FieldValue& v) {
@@ -229,7 +249,7 @@ class Comparer {
       return fail(path, what + "type " + std::string(fieldTypeName(a.type)) + " vs " +
                             std::string(fieldTypeName(b.type)));
     if (a.type == FieldType::Unknown) {
-      if (collapse(a.raw) != collapse(b.raw))
+      if (!sameRaw(a.raw, b.raw))
         return fail(path, what + summary(a) + " vs " + summary(b));
       return true;
     }

@@ -203,10 +203,10 @@ class ClassicWriter {
     out_ += "}";
   }
 
-  // A declaration whose type the reader did not know (an extension such as SFQuaternion) keeps
-  // no type name, and classic syntax cannot declare a field without one: left out, warned.
+  // A declaration whose type the reader did not know (an extension such as SFQuaternion) is
+  // written with the type name it had; one without a name cannot be declared: left out, warned.
   bool unknownType(const FieldDecl& f, const std::string& owner) {
-    if (f.type != FieldType::Unknown) return false;
+    if (f.type != FieldType::Unknown || !f.typeName.empty()) return false;
     ctx_.warn("classic-cannot-express", f.loc,
               "the field " + owner + "." + f.name + " has an unknown type; it is not written");
     return true;
@@ -216,7 +216,9 @@ class ClassicWriter {
   // this syntax but carries none gets the type's empty value.
   void fieldDecl(const FieldDecl& f, bool valueAllowed, const std::string* isTarget, Scope& scope,
                  int depth) {
-    out_ += accessName(f.access) + " " + std::string(fieldTypeName(f.type)) + " " + f.name;
+    out_ += accessName(f.access) + " " +
+            (f.type == FieldType::Unknown ? f.typeName : std::string(fieldTypeName(f.type))) + " " +
+            f.name;
     if (isTarget) {
       out_ += " IS " + *isTarget;
       return;

@@ -229,7 +229,8 @@ class XmlWriter {
     newline(depth);
     out_ += "<field";
     attr("name", f.name);
-    attr("type", fieldTypeName(f.type));
+    attr("type", f.type == FieldType::Unknown && !f.typeName.empty() ? std::string_view(f.typeName)
+                                                                     : fieldTypeName(f.type));
     attr("accessType", accessTypeName(f.access));
     if (!f.appinfo.empty()) attr("appinfo", f.appinfo);
     if (!f.documentation.empty()) attr("documentation", f.documentation);

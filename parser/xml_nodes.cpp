@@ -35,12 +35,6 @@ const NodeTypeInfo* hanimAlias(std::string_view name) {
   return nullptr;
 }
 
-// Fields that browsers added to standard nodes and that real files use; unknown to X3D, so
-// kept raw with a warning instead of the unknown-field error.
-bool isVendorField(std::string_view node, std::string_view field) {
-  return node == "FontStyle" && field == "renderType";  // H3D API (BoxMan.x3d)
-}
-
 bool isNonFieldAttr(std::string_view n) {
   return n == "DEF" || n == "USE" || n == "containerField";
 }

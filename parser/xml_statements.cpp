@@ -92,6 +92,7 @@ void XmlReader::readFieldDecl(const xmlNode* el, SourceLoc loc, FieldDecl& d, bo
     d.type = *t;
   } else {
     d.type = FieldType::Unknown;  // kept as written (X_ITE's SFQuaternion, typos)
+    d.typeName = typeName;
     warning("unknown-field-type", attrLoc("type", loc),
             "unknown field type '" + typeName + "' for field '" + d.name + "'");
   }
@@ -288,9 +289,11 @@ void XmlReader::readFieldValue(const xmlNode* el, SourceLoc loc, Node& node, int
   f.loc = loc;
   f.name = attrString(el, "name");
   const FieldDecl* fd = node.proto ? node.proto->findField(f.name) : nullptr;
+  // As X3D browsers do (and as the classic reader does for X3D), a warning: the value is kept
+  // as written so that writing the scene loses nothing.
   if (node.proto && !fd)
-    error("unknown-field", findAttr(el, "name") ? attrLoc("name", loc) : loc,
-          "prototype '" + node.type + "' has no field '" + f.name + "'");
+    warning("unknown-field", findAttr(el, "name") ? attrLoc("name", loc) : loc,
+            "prototype '" + node.type + "' has no field '" + f.name + "': kept as written");
   if (fd && (fd->access == AccessType::InputOnly || fd->access == AccessType::OutputOnly))
     error("not-initializable", loc,
           "cannot give a value to " + std::string(accessTypeName(fd->access)) + " field '" +
@@ -401,6 +404,23 @@ NodePtr XmlReader::useNode(const std::string& use, SourceLoc loc) {
   return n;
 }
 
+namespace {
+
+// `field` names a field of the PROTO's interface, or the set_X / X_changed event of an
+// inputOutput field X.
+bool protoHasEvent(const ProtoDecl& p, std::string_view field) {
+  if (p.findField(field)) return true;
+  auto inputOutput = [&](std::string_view base) {
+    const FieldDecl* d = p.findField(base);
+    return d && d->access == AccessType::InputOutput;
+  };
+  if (field.starts_with("set_") && inputOutput(field.substr(4))) return true;
+  if (field.ends_with("_changed") && inputOutput(field.substr(0, field.size() - 8))) return true;
+  return false;
+}
+
+}  // namespace
+
 void XmlReader::closeScope() {
   XmlScope& s = scopes_.back();
   std::vector<std::pair<SourceLoc, std::string>> undefined;
@@ -429,9 +449,11 @@ void XmlReader::closeScope() {
               std::any_of(n.userFields.begin(), n.userFields.end(),
                           [&](const FieldDecl& d) { return d.name == field; });
     else if (n.proto)
-      known = n.proto->findField(field) != nullptr;
+      known = protoHasEvent(*n.proto, field);
+    // A warning, as in the classic reader: browsers add fields of their own (Castle's
+    // HAnimSegment set_translation) and the scene itself is complete.
     if (!known)
-      error("route-unknown-field", loc,
+      warning("route-unknown-field", loc,
             std::string("ROUTE ") + side + " field '" + field + "' is not a field of " + n.type +
                 " '" + node + "'");
   };

@@ -91,12 +91,13 @@ TEST_SUITE("parser") {
             "P { g 2 }\nP { go TRUE }\n");
     checkAt(p, "unknown-field", 4, 5);
     checkAt(p, "event-assignment", 5, 5);
-    // X3D: a warning and the value is kept (as X3D browsers go on); VRML97: an error.
+    // A warning and the value is kept, as browsers go on; in VRML97 too.
     CHECK(p.diagnostics.find("unknown-field")->severity == Severity::Warning);
-    CHECK(p.scene.rootNodes().at(0)->field("g") != nullptr);
+    REQUIRE(p.scene.rootNodes().at(0)->field("g") != nullptr);
+    CHECK(p.scene.rootNodes().at(0)->field("g")->value.raw == "2");
     auto v = readText("#VRML V2.0 utf8\nPROTO P [ field SFFloat f 1 ] { Group {} }\nP { g 2 }\n");
     checkAt(v, "unknown-field", 3, 5);
-    CHECK(v.diagnostics.find("unknown-field")->severity == Severity::Error);
+    CHECK(v.diagnostics.find("unknown-field")->severity == Severity::Warning);
     auto type =
         x3d("PROTO P [\n  inputOutput SFVec3d bounds 1 1 1\n] {\n  Group {\n"
             "    bboxSize IS bounds\n  }\n}\n");

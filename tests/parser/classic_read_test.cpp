@@ -99,7 +99,10 @@ Script {
     CHECK(uf("c").value.type == FieldType::SFColorRGBA);
     CHECK(uf("t").value.numbers == std::vector<double>{5});
     CHECK(uf("n").value.nodes.empty());
-    CHECK(uf("mn").value.nodes.size() == 2);
+    // NULL in a list is kept as an empty slot (X_ITE's extension), with a warning.
+    REQUIRE(uf("mn").value.nodes.size() == 3);
+    CHECK(uf("mn").value.nodes[1] == nullptr);
+    CHECK(r.diagnostics.find("null-in-list"));
     CHECK_FALSE(uf("set_x").hasValue);
     CHECK(uf("y").access == AccessType::OutputOnly);
   }
@@ -218,12 +221,14 @@ DEF X2 Group {}
     CHECK(foo->field("s")->value.raw == "\"a\" \"b\"");
     CHECK(foo->field("l")->value.raw == "[ TRUE, 1 \"x\" ]");
     CHECK(foo->field("b")->value.raw == "FALSE");
-    CHECK(foo->field("child")->value.type == FieldType::SFNode);
+    // The field's type is unknown: one node is a list of one (as the XML reader reads it).
+    CHECK(foo->field("child")->value.type == FieldType::MFNode);
     CHECK(foo->field("child")->value.nodes[0]->field("v")->value.raw == "1");
     CHECK(foo->field("kids")->value.type == FieldType::MFNode);
     CHECK(foo->field("kids")->value.nodes.size() == 2);
     CHECK(foo->field("kids")->value.nodes[1] == root(r, 1));  // X3D 4.1: USE before DEF
-    CHECK(foo->field("none")->value.type == FieldType::SFNode);
+    CHECK(foo->field("none")->value.type == FieldType::MFNode);
+    CHECK(foo->field("none")->value.nodes.empty());
   }
 
   TEST_CASE("classic read: Humanoid / Joint without a PROTO are read as HAnim nodes") {

@@ -77,10 +77,23 @@ std::string copyName(const fs::path& original, Encoding e) {
   return (original.parent_path() / (original.stem().string() + ".roundtrip" + ext)).string();
 }
 
+// VRML97 has no IMPORT/EXPORT: the writer writes them as they are and warns, and the VRML97
+// reader rejects them (error_handling/import.wrl must be an error). Such a scene is not
+// expected to come back from VRML97; the warning is required instead.
+bool hasImportExport(const Diagnostics& d) {
+  for (const auto& x : d.all())
+    if (x.code == "vrml97-cannot-express" &&
+        (x.message.find("IMPORT ") != std::string::npos ||
+         x.message.find("EXPORT ") != std::string::npos))
+      return true;
+  return false;
+}
+
 void checkRoundTrip(const Scene& scene, const fs::path& path) {
   for (Encoding e : {Encoding::Xml, Encoding::Classic, Encoding::Vrml97}) {
     Diagnostics wd;
     std::string text = writeScene(scene, e, wd);
+    if (e == Encoding::Vrml97 && hasImportExport(wd)) continue;
     ReadResult back = readSceneFromMemory(text, copyName(path, e));
     std::string why;
     bool equal = scenesEqual(scene, back.scene, &why);

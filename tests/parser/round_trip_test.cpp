@@ -50,17 +50,43 @@ std::string withoutHeaderComments(std::string text) {
   return text.erase(first, end - first);
 }
 
+// Corpus files with a real error in them, and the only error code they may give. What was read
+// (everything but the bad reference) must still round-trip.
+const char* knownError(const fs::path& path) {
+  // USE="sacrum_Sites" at 59:18 with no DEF of that name anywhere in the file.
+  if (path.filename() == "JinScaledV2L1LOA4Humanoid.x3d") return "undefined-use";
+  return nullptr;
+}
+
 void checkFile(const fs::path& path) {
   CAPTURE(path.string());
   ReadResult original = readScene(path.string());
-  REQUIRE_MESSAGE(original.ok(), firstErrors(original.diagnostics));
+  if (const char* code = knownError(path)) {
+    REQUIRE(original.diagnostics.hasErrors());
+    for (const Diagnostic& d : original.diagnostics.all())
+      if (d.severity == Severity::Error) CHECK_MESSAGE(d.code == code, format(d));
+  } else {
+    REQUIRE_MESSAGE(original.ok(), firstErrors(original.diagnostics));
+  }
   for (Encoding e : {Encoding::Xml, Encoding::Classic, Encoding::Vrml97}) {
     CAPTURE(encodingName(e));
     Diagnostics wd;
     std::string text = writeScene(original.scene, e, wd);
     CHECK_MESSAGE(!wd.hasErrors(), "writing gave errors");
+    // VRML97 has no EXPORT/IMPORT: written and warned, rejected when read (see conformance).
+    bool importExport = false;
+    for (const Diagnostic& d : wd.all())
+      importExport |= d.code == "vrml97-cannot-express" &&
+                      (d.message.find("IMPORT ") != std::string::npos ||
+                       d.message.find("EXPORT ") != std::string::npos);
+    if (e == Encoding::Vrml97 && importExport) continue;
     ReadResult back = readSceneFromMemory(text, copyName(path, e));
-    CHECK_MESSAGE(back.ok(), firstErrors(back.diagnostics));
+    if (const char* code = knownError(path)) {
+      for (const Diagnostic& d : back.diagnostics.all())
+        if (d.severity == Severity::Error) CHECK_MESSAGE(d.code == code, format(d));
+    } else {
+      CHECK_MESSAGE(back.ok(), firstErrors(back.diagnostics));
+    }
     std::string why;
     CHECK_MESSAGE(scenesEqual(original.scene, back.scene, &why), why);
     // Writing what was read back gives the same text: the output is a fixed point (but for the

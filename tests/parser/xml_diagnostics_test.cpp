@@ -106,15 +106,20 @@ TEST_CASE("a DEF name given twice gives a warning at the second") {
   expectAt(r, "duplicate-def", 4, 8, Severity::Warning);
 }
 
-TEST_CASE("an unknown fieldValue of a ProtoInstance is an error at its name") {
+TEST_CASE("an unknown fieldValue of a ProtoInstance is warned at its name and kept") {
   auto r =
       readXmlText(doc("<ProtoDeclare name='P'><ProtoInterface>\n"
                       "<field name='size' type='SFFloat' accessType='inputOutput' value='1'/>\n"
                       "</ProtoInterface><ProtoBody><Group/></ProtoBody></ProtoDeclare>\n"
                       "<ProtoInstance name='P'><fieldValue name='size' value='2'/>\n"
                       " <fieldValue name='colour' value='1 0 0'/></ProtoInstance>"));
-  expectAt(r, "unknown-field", 7, 14);
-  CHECK(r.diagnostics.errorCount() == 1);
+  expectAt(r, "unknown-field", 7, 14, Severity::Warning);
+  CHECK(r.ok());
+  auto roots = r.scene.rootNodes();
+  REQUIRE(roots.size() == 1);
+  const Field* colour = roots[0]->field("colour");
+  REQUIRE(colour != nullptr);
+  CHECK(colour->value.raw == "1 0 0");
 }
 
 TEST_CASE("a ProtoInstance of an undeclared prototype is an error") {
@@ -168,14 +173,17 @@ TEST_CASE("a child that fits no field of its parent is a bad-container-field err
   expectAt(two, "sfnode-twice", 4, 1);
 }
 
-TEST_CASE("ROUTEs to unknown nodes warn and to unknown fields are errors") {
+TEST_CASE("ROUTEs to unknown nodes and to unknown fields warn, at the ROUTE") {
   auto r =
       readXmlText(doc("<TimeSensor DEF='T'/>\n<ROUTE fromNode='T' fromField='fraction' "
                       "toNode='X' toField='set_y'/>\n<ROUTE fromNode='T' "
                       "fromField='fraction_changed' toNode='T' toField='set_bogus'/>"));
   expectAt(r, "route-unknown-node", 4, 1, Severity::Warning);
-  expectAt(r, "route-unknown-field", 4, 1);
-  CHECK(r.diagnostics.errorCount() == 2);  // 'fraction' (line 4) and 'set_bogus' (line 5)
+  expectAt(r, "route-unknown-field", 4, 1, Severity::Warning);  // 'fraction'
+  int unknownFields = 0;
+  for (const auto& d : r.diagnostics.all()) unknownFields += d.code == "route-unknown-field";
+  CHECK(unknownFields == 2);  // 'fraction' (line 4) and 'set_bogus' (line 5)
+  CHECK(r.ok());
 }
 
 TEST_CASE("EXPORT in a ProtoBody and IS outside one are errors") {
