@@ -96,3 +96,82 @@ TEST_CASE("an unreachable target ends stretched, pointing at it, with status Unr
     CHECK(r.residuals[0].position == doctest::Approx(target.norm() - kL1 - kL2).epsilon(1e-5));
   }
 }
+
+TEST_CASE("a lower-priority task never disturbs a higher one") {
+  auto h = test::modelHumanoid("loa2_humanoid.x3d");
+  if (!h) return;
+  const std::vector<int> arm = chainJoints(*h, resolveJoint(*h, "l_sternoclavicular"),
+                                           resolveJoint(*h, "l_radiocarpal"));
+  REQUIRE(arm.size() == 5);  // sternoclavicular, acromioclavicular, shoulder, elbow, wrist
+  const IkModel model = makeIkModel(*h, {.joints = arm});
+  const Effector wrist = *findEffector(*h, "l_wrist"), elbow = *findEffector(*h, "l_elbow");
+  const Pose rest = restPose(*h);
+  const Vec3 w0 = effectorPosition(*h, rest, wrist), e0 = effectorPosition(*h, rest, elbow);
+  // Level 1: the wrist forward and up; level 2: the elbow far out to the side (it cannot get
+  // there while the wrist holds, so the two conflict).
+  const Task level1 = positionTask(wrist, w0 + Vec3(0.05, 0.25, 0.25), 1);
+  const Task level2 = positionTask(elbow, e0 + Vec3(0.4, 0.3, -0.2), 2);
+  const SolveOptions tight{.method = Method::Prioritized, .positionTolerance = 1e-13};
+
+  Pose alone = rest;
+  IkResult r1 = solve(model, std::span(&level1, 1), alone, tight);
+  const Task both[] = {level1, level2};
+  Pose with = rest;
+  IkResult r2 = solve(model, both, with, tight);
+  REQUIRE(r1.status != IkStatus::InvalidInput);
+  REQUIRE(r2.status != IkStatus::InvalidInput);
+  CHECK(r1.residuals[0].position < 1e-9);
+  CHECK(std::abs(r2.residuals[0].position - r1.residuals[0].position) < 1e-9);
+  CHECK(r2.status == IkStatus::Degraded);  // level 1 reached, level 2 not
+  // Level 2 did use the null space: the elbow is nearer its target than with level 1 alone.
+  const double elbowAlone = (effectorPosition(*h, alone, elbow) - level2.targetPosition).norm();
+  CHECK(r2.residuals[1].position < elbowAlone - 0.01);
+  // Without priorities (one weighted level) the same two tasks do disturb the wrist.
+  Pose mixed = rest;
+  IkResult r3 = solve(model, both, mixed, {.method = Method::Dls, .positionTolerance = 1e-13});
+  CHECK(r3.residuals[0].position > 1e-3);
+}
+
+TEST_CASE("invalid input is reported, not solved") {
+  auto h = test::humanoidFromText(kArm, "arm.x3d");
+  REQUIRE(h);
+  const IkModel model = makeIkModel(*h);
+  Pose pose = restPose(*h);
+  Task bad = positionTask(*findEffector(*h, "l_radiocarpal"), Vec3(NAN, 0, 0));
+  CHECK(solve(model, std::span(&bad, 1), pose).status == IkStatus::InvalidInput);
+  Task orient = orientationTask(*findEffector(*h, "l_radiocarpal"), Quat::Identity());
+  CHECK(solve(model, std::span(&orient, 1), pose, {.method = Method::Ccd}).status ==
+        IkStatus::InvalidInput);
+  Task far = positionTask(*findEffector(*h, "l_radiocarpal"), Vec3(0.1, 0, 0));
+  far.effector.joint = 99;
+  CHECK(solve(model, std::span(&far, 1), pose).status == IkStatus::InvalidInput);
+  CHECK(parseMethod("moment") == Method::Moment);
+  CHECK(parseMethod("jt") == Method::Transpose);
+  CHECK(!parseMethod("newton"));
+}
+
+TEST_CASE("stiffness 1 freezes an axis and an orientation task turns the hand") {
+  auto h = test::humanoidFromText(kArm, "arm.x3d");
+  REQUIRE(h);
+  const int shoulder = h->findJoint("l_shoulder"), elbow = h->findJoint("l_elbow");
+  h->joints[shoulder].stiffness = {0, 0, 1};
+  const IkModel model = makeIkModel(*h, {.joints = {shoulder, elbow}});
+  Pose pose = restPose(*h);
+  const Task task = positionTask(*findEffector(*h, "l_radiocarpal"), Vec3(0.3, 0.25, 0));
+  solve(model, std::span(&task, 1), pose, {.method = Method::Dls});
+  CHECK(pose.rotation[shoulder].angularDistance(Quat::Identity()) < 1e-12);
+  // Only the elbow moves: the best it can do is point the forearm at the target.
+  const Vec3 tip = effectorPosition(*h, pose, task.effector);
+  const Vec3 toTarget = (task.targetPosition - Vec3(kL1, 0, 0)).normalized();
+  CHECK((tip - Vec3(kL1, 0, 0)).normalized().dot(toTarget) == doctest::Approx(1).epsilon(1e-6));
+
+  // The elbow frame's orientation: turn it 0.7 rad about Z (shoulder free again).
+  h->joints[shoulder].stiffness = {};
+  const IkModel free = makeIkModel(*h, {.joints = {shoulder, elbow}});
+  Pose p2 = restPose(*h);
+  const Quat goal(Eigen::AngleAxisd(0.7, Vec3::UnitZ()));
+  const Task turn = orientationTask(jointCentre(*h, elbow), goal);
+  IkResult r = solve(free, std::span(&turn, 1), p2);
+  CHECK(r.status == IkStatus::Reached);
+  CHECK(effectorOrientation(*h, p2, turn.effector).angularDistance(goal) < 1e-3);
+}

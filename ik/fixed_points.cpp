@@ -1,0 +1,77 @@
+#include "ik/fixed_points.h"
+
+#include <optional>
+
+#include "ik/dofs.h"
+
+namespace hanim::ik {
+
+std::vector<Task> fixedPointTasks(const Humanoid& h, const Pose& pose,
+                                  const std::vector<std::string>& names, int priority,
+                                  std::vector<std::string>* missing) {
+  std::vector<Task> out;
+  for (const std::string& n : names) {
+    if (std::optional<Effector> e = findEffector(h, n))
+      out.push_back(fixedPointTask(h, pose, *e, priority));
+    else if (missing)
+      missing->push_back(n);
+  }
+  return out;
+}
+
+namespace {
+
+std::optional<Effector> firstOf(const Humanoid& h, std::initializer_list<std::string_view> names) {
+  for (std::string_view n : names)
+    if (auto e = findEffector(h, n)) return e;
+  return std::nullopt;
+}
+
+}  // namespace
+
+SeatResult seatHumanoid(const Humanoid& h, Pose& pose, const SeatOptions& options) {
+  SeatResult result;
+  result.lower.message = result.hands.message = "the humanoid lacks a root, knee, ankle or wrist";
+  int root = -1;
+  for (int j = 0; j < h.jointCount() && root < 0; ++j)
+    if (h.parents[j] < 0) root = j;
+  const auto lAnkle = firstOf(h, {"l_talocrural"}), rAnkle = firstOf(h, {"r_talocrural"});
+  const auto lFoot = firstOf(h, {"l_tarsometatarsal_2", "l_subtalar", "l_metatarsophalangeal_2"});
+  const auto rFoot = firstOf(h, {"r_tarsometatarsal_2", "r_subtalar", "r_metatarsophalangeal_2"});
+  const auto lKnee = firstOf(h, {"l_knee"}), rKnee = firstOf(h, {"r_knee"});
+  const auto lHand = firstOf(h, {"l_radiocarpal"}), rHand = firstOf(h, {"r_radiocarpal"});
+  if (root < 0 || !lAnkle || !rAnkle || !lKnee || !rKnee || !lHand || !rHand) return result;
+
+  const IkModel model =
+      makeIkModel(h, {.rootRotation = true, .rootTranslation = true});
+  std::vector<Task> tasks;
+  for (const auto& e : {lAnkle, rAnkle, lFoot, rFoot})
+    if (e) tasks.push_back(fixedPointTask(h, pose, *e, 1));
+  const Effector rootCentre = jointCentre(h, root);
+  const Affine toWorld = h.enclosing * x3dTransform(pose.humanoid);
+  Vec3 seat = effectorPosition(h, pose, rootCentre) +
+              options.back * (toWorld.linear() * Vec3(0, 0, -1)).normalized();
+  seat.y() = options.seatHeight;
+  tasks.push_back(positionTask(rootCentre, seat, 1));
+  const Pose start = pose;
+
+  IkData data = makeIkData(model);
+  setPose(model, pose, data);
+  result.lower = solve(model, tasks, data, options.solve);
+  if (result.lower.status == IkStatus::InvalidInput) return result;
+
+  // Stage 2: hold what stage 1 achieved (the root where it is now, the knees too), then hands.
+  tasks.back() = fixedPointTask(h, data.pose, rootCentre, 1);
+  for (const auto& k : {lKnee, rKnee}) tasks.push_back(fixedPointTask(h, data.pose, *k, 1));
+  const Vec3 up = (toWorld.linear() * Vec3::UnitY()).normalized();
+  tasks.push_back(positionTask(
+      *lHand, effectorPosition(h, data.pose, *lKnee) + options.handAboveKnee * up, 2));
+  tasks.push_back(positionTask(
+      *rHand, effectorPosition(h, data.pose, *rKnee) + options.handAboveKnee * up, 2));
+  tasks.push_back(postureTask(start, 3, 0.1));
+  result.hands = solve(model, tasks, data, options.solve);
+  pose = data.pose;
+  return result;
+}
+
+}  // namespace hanim::ik

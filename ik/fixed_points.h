@@ -1,0 +1,45 @@
+// Fixed points (the course's "points fixes"): support points that stay where they are while
+// the rest of the body moves, as first-priority position tasks. A first use: seating a
+// humanoid — the root lowered onto a seat, both feet planted, the hands brought to the knees.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "hanim/humanoid.h"
+#include "hanim/pose.h"
+#include "ik/solve.h"
+#include "ik/task.h"
+
+namespace hanim::ik {
+
+// One task per name (joint centre or site) keeping it where it is in `pose`. Names that match
+// nothing are skipped (and returned in `missing` when given).
+std::vector<Task> fixedPointTasks(const Humanoid& h, const Pose& pose,
+                                  const std::vector<std::string>& names, int priority = 1,
+                                  std::vector<std::string>* missing = nullptr);
+
+struct SeatOptions {
+  double seatHeight = 0.5;      // world height (Y) of the root joint centre when seated
+  double back = 0.3;            // how far the root moves backward (the humanoid's −Z), metres
+  double handAboveKnee = 0.05;  // the hands' target: this far above the knee centre
+  SolveOptions solve{.method = Method::Prioritized, .maxIterations = 1000, .restarts = 0};
+};
+
+struct SeatResult {
+  IkResult lower;  // stage 1: root onto the seat, feet fixed
+  IkResult hands;  // stage 2: hands to the knees, feet / root / knees fixed
+  bool ok() const {
+    return lower.status == IkStatus::Reached &&
+           (hands.status == IkStatus::Reached || hands.status == IkStatus::Degraded);
+  }
+};
+
+// Seats the humanoid in `pose` (whole body plus root translation and rotation move). Feet are
+// the ankle (talocrural) and heel/midfoot (tarsometatarsal_2 / TALON, else the subtalar or
+// toe) centres of each foot. Stage 1 (priority 1): feet fixed, root centre to the seat. Stage 2:
+// the same plus the knees held (priority 1), wrists to the knees (priority 2), and the start
+// posture as priority 3. InvalidInput when the humanoid lacks a root, knee, ankle or wrist.
+SeatResult seatHumanoid(const Humanoid& h, Pose& pose, const SeatOptions& options = {});
+
+}  // namespace hanim::ik
