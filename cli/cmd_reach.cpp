@@ -110,7 +110,8 @@ int run(const Opts& o) {
 
   // DOFs: with fixed points the whole body; else the effector's chain (from --chain, or from
   // below the root).
-  ik::DofOptions dofs{.rootRotation = o.root, .rootTranslation = o.root};
+  ik::DofOptions dofs;
+  dofs.rootRotation = dofs.rootTranslation = o.root;
   if (o.fix.empty() && eff->joint >= 0) {
     int top = -1;
     if (!o.chain.empty()) {
