@@ -128,9 +128,9 @@ int run(const Opts& o) {
   }
   const ik::IkModel model = ik::makeIkModel(h, dofs);
   Pose pose = start;
-  const ik::IkResult res = ik::solve(
-      model, tasks, pose,
-      {.method = *method, .maxIterations = o.maxIterations, .restarts = o.restarts});
+  const ik::IkResult res =
+      ik::solve(model, tasks, pose,
+                {.method = *method, .maxIterations = o.maxIterations, .restarts = o.restarts});
   if (res.status == ik::IkStatus::InvalidInput) return fail(res.message);
 
   if (poseOut) {
@@ -180,8 +180,8 @@ int run(const Opts& o) {
     std::cout << " after " << res.iterations << " iterations (" << ik::methodName(*method) << ", "
               << model.dofs.size() << " DOFs)\n";
     for (std::size_t t = 1; t < tasks.size(); ++t)
-      std::cout << "  fixed " << tasks[t].effector.name << ": moved "
-                << res.residuals[t].position << " m\n";
+      std::cout << "  fixed " << tasks[t].effector.name << ": moved " << res.residuals[t].position
+                << " m\n";
   }
   return reached ? kExitOk : kExitErrors;
 }
@@ -197,10 +197,10 @@ void addReachCommand(CLI::App& app, int& exitCode) {
                   "World target x,y,z (metres), or x,y,z,ax,ay,az,angle for position + "
                   "orientation")
       ->required();
-  cmd->add_option("--method", opts->method,
-                  "moment, ccd, transpose, dls or prioritized (default)");
+  cmd->add_option("--method", opts->method, "moment, ccd, transpose, dls or prioritized (default)");
   cmd->add_option("--fix", opts->fix, "Keep this joint centre or site where it is (repeatable)");
-  cmd->add_option("--chain", opts->chain, "Top joint of the chain that moves (default: below the root)");
+  cmd->add_option("--chain", opts->chain,
+                  "Top joint of the chain that moves (default: below the root)");
   cmd->add_flag("--root", opts->root, "Let the root translate and rotate too");
   cmd->add_option("--restarts", opts->restarts, "Random restarts when not reached (default 10)");
   cmd->add_option("--max-iterations", opts->maxIterations, "Iteration cap (default per method)");

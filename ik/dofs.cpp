@@ -31,8 +31,8 @@ double axisGain(const Joint& joint, int axis) {
 
 namespace {
 
-void addJoint(const Humanoid& h, int j, bool rotation, bool translation,
-              const DofOptions& options, DofSet& set) {
+void addJoint(const Humanoid& h, int j, bool rotation, bool translation, const DofOptions& options,
+              DofSet& set) {
   const Joint& joint = h.joints[j];
   JointDofs jd;
   jd.joint = j;

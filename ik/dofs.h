@@ -47,7 +47,7 @@ enum class DofKind : std::uint8_t { Euler, Ball, Translation };
 struct Dof {
   int joint = -1;  // humanoid joint index
   DofKind kind = DofKind::Euler;
-  int axis = 0;  // 0 X (F), 1 Y (T), 2 Z (P)
+  int axis = 0;                        // 0 X (F), 1 Y (T), 2 Z (P)
   double lower = -kInf, upper = kInf;  // radians (Euler) or metres; ±inf = unbounded
   double gain = 1;                     // 1 − stiffness
   int slot = -1;                       // index into DofSet::joints
@@ -56,8 +56,8 @@ struct Dof {
 // One participating joint.
 struct JointDofs {
   int joint = -1;
-  DofKind rotation = DofKind::Euler;  // Euler or Ball; meaningless when rotationCount == 0
-  int firstRotation = -1, rotationCount = 0;  // contiguous rotation DOFs
+  DofKind rotation = DofKind::Euler;           // Euler or Ball; meaningless when rotationCount == 0
+  int firstRotation = -1, rotationCount = 0;   // contiguous rotation DOFs
   std::array<int, 3> rotationDof{-1, -1, -1};  // DOF index of axis X/Y/Z, -1 = locked
   int firstTranslation = -1;                   // three translation DOFs, or -1
   Quat limitOrientation = Quat::Identity();

@@ -42,8 +42,7 @@ SeatResult seatHumanoid(const Humanoid& h, Pose& pose, const SeatOptions& option
   const auto lHand = firstOf(h, {"l_radiocarpal"}), rHand = firstOf(h, {"r_radiocarpal"});
   if (root < 0 || !lAnkle || !rAnkle || !lKnee || !rKnee || !lHand || !rHand) return result;
 
-  const IkModel model =
-      makeIkModel(h, {.rootRotation = true, .rootTranslation = true});
+  const IkModel model = makeIkModel(h, {.joints = {}, .rootRotation = true, .rootTranslation = true});
   std::vector<Task> tasks;
   for (const auto& e : {lAnkle, rAnkle, lFoot, rFoot})
     if (e) tasks.push_back(fixedPointTask(h, pose, *e, 1));
@@ -64,10 +63,10 @@ SeatResult seatHumanoid(const Humanoid& h, Pose& pose, const SeatOptions& option
   tasks.back() = fixedPointTask(h, data.pose, rootCentre, 1);
   for (const auto& k : {lKnee, rKnee}) tasks.push_back(fixedPointTask(h, data.pose, *k, 1));
   const Vec3 up = (toWorld.linear() * Vec3::UnitY()).normalized();
-  tasks.push_back(positionTask(
-      *lHand, effectorPosition(h, data.pose, *lKnee) + options.handAboveKnee * up, 2));
-  tasks.push_back(positionTask(
-      *rHand, effectorPosition(h, data.pose, *rKnee) + options.handAboveKnee * up, 2));
+  tasks.push_back(
+      positionTask(*lHand, effectorPosition(h, data.pose, *lKnee) + options.handAboveKnee * up, 2));
+  tasks.push_back(
+      positionTask(*rHand, effectorPosition(h, data.pose, *rKnee) + options.handAboveKnee * up, 2));
   tasks.push_back(postureTask(start, 3, 0.1));
   result.hands = solve(model, tasks, data, options.solve);
   pose = data.pose;

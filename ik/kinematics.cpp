@@ -1,9 +1,10 @@
 // IK kinematics: FK into IkData, the stacked task system and applying steps.
+#include "ik/detail/kinematics.h"
+
 #include <algorithm>
 #include <cmath>
 
 #include "hanim/forward_kinematics.h"
-#include "ik/detail/kinematics.h"
 
 namespace hanim::ik {
 
@@ -57,7 +58,8 @@ bool setPose(const IkModel& model, const Pose& pose, IkData& data) {
       r = eulerRotation(jd.limitOrientation, a);
     }
     if (jd.firstTranslation >= 0)
-      for (int k = 0; k < 3; ++k) data.q[jd.firstTranslation + k] = data.pose.translation[jd.joint][k];
+      for (int k = 0; k < 3; ++k)
+        data.q[jd.firstTranslation + k] = data.pose.translation[jd.joint][k];
   }
   return true;
 }
@@ -175,9 +177,8 @@ void buildSystem(const IkModel& model, std::span<const Task> tasks, IkData& data
     if (task.kind == TaskKind::Posture) {
       for (int d = 0; d < n; ++d) {
         data.jacobian(row + d, d) = w * model.dofs.dofs[d].gain;
-        data.error[row + d] =
-            w * std::clamp(postureError(model, data, task, d), -options.maxAngleStep,
-                           options.maxAngleStep);
+        data.error[row + d] = w * std::clamp(postureError(model, data, task, d),
+                                             -options.maxAngleStep, options.maxAngleStep);
       }
       continue;
     }
@@ -318,7 +319,7 @@ void applyStep(const IkModel& model, IkData& data, const Eigen::VectorXd& dq,
 }
 
 void followDof(const IkModel& model, std::span<const Task> tasks, IkData& data, int d,
-            double delta) {
+               double delta) {
   const Dof& dof = model.dofs.dofs[d];
   const Eigen::AngleAxisd turn(delta, data.axis[d]);
   for (std::size_t t = 0; t < tasks.size(); ++t) {

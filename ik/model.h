@@ -29,16 +29,16 @@ IkModel makeIkModel(const Humanoid& h, const DofOptions& options = {});
 // Scratch for one priority level of the damped / prioritized solvers.
 struct IkLevel {
   int firstRow = 0, rows = 0;
-  Eigen::MatrixXd jh;      // rows × n: J · P (the projected Jacobian)
-  Eigen::MatrixXd a;       // rows × rows: jh · jhᵀ
+  Eigen::MatrixXd jh;  // rows × n: J · P (the projected Jacobian)
+  Eigen::MatrixXd a;   // rows × rows: jh · jhᵀ
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen;  // of a: σ² and the left vectors
-  Eigen::VectorXd r, tmp, tmp2;  // rows
-  Eigen::MatrixXd b;             // rows × n: Uᵀ·jh scaled (projector update)
+  Eigen::VectorXd r, tmp, tmp2;                          // rows
+  Eigen::MatrixXd b;  // rows × n: Uᵀ·jh scaled (projector update)
 };
 
 struct IkData {
-  Pose pose;               // the working pose; the solution after solve()
-  Eigen::VectorXd q;       // per DOF: Euler angle or translation value (Ball DOFs: 0)
+  Pose pose;                // the working pose; the solution after solve()
+  Eigen::VectorXd q;        // per DOF: Euler angle or translation value (Ball DOFs: 0)
   std::vector<Vec3> euler;  // per DofSet::joints slot: the three Euler angles (locked kept)
   // Forward kinematics of the working pose.
   std::vector<Affine> joints;  // humanoid space

@@ -10,7 +10,6 @@
 
 namespace hanim::ik::detail {
 
-
 double momentLength(const IkModel& model, std::span<const Task> tasks, const IkData& data) {
   double l = 0;
   for (std::size_t t = 0; t < tasks.size(); ++t)
@@ -30,8 +29,9 @@ void momentSweep(const IkModel& model, std::span<const Task> tasks, IkData& data
       if (!model.moves(d, tasks[t].effector.joint)) continue;
       const Vec3& p = data.effPosition[t];
       const Vec3 f = tasks[t].targetPosition - p;
-      const Vec3 r = dof.kind == DofKind::Translation ? data.axis[d]
-                                                      : Vec3(data.axis[d].cross(p - data.origin[d]));
+      const Vec3 r = dof.kind == DofKind::Translation
+                         ? data.axis[d]
+                         : Vec3(data.axis[d].cross(p - data.origin[d]));
       moment += tasks[t].weight * r.dot(f);
       any = true;
     }

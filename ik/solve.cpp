@@ -28,8 +28,8 @@ std::string_view methodName(Method m) {
 }
 
 std::optional<Method> parseMethod(std::string_view name) {
-  for (Method m : {Method::Moment, Method::Ccd, Method::Transpose, Method::Dls,
-                   Method::Prioritized})
+  for (Method m :
+       {Method::Moment, Method::Ccd, Method::Transpose, Method::Dls, Method::Prioritized})
     if (name == methodName(m)) return m;
   if (name == "jt" || name == "jacobian-transpose") return Method::Transpose;
   if (name == "pik" || name == "priority") return Method::Prioritized;
@@ -79,8 +79,7 @@ std::string validate(const IkModel& model, std::span<const Task> tasks, const Ik
   const Humanoid& h = *model.humanoid;
   const int n = h.jointCount();
   if (data.pose.jointCount() != n || static_cast<int>(data.joints.size()) != n ||
-      data.q.size() != model.dofs.size() ||
-      data.euler.size() != model.dofs.joints.size())
+      data.q.size() != model.dofs.size() || data.euler.size() != model.dofs.joints.size())
     return "the IK data does not match the model (makeIkData)";
   const bool positionOnly = o.method == Method::Moment || o.method == Method::Ccd;
   for (std::size_t t = 0; t < tasks.size(); ++t) {
@@ -102,8 +101,7 @@ std::string validate(const IkModel& model, std::span<const Task> tasks, const Ik
     if (task.kind != TaskKind::Orientation && !finite(task.targetPosition))
       return which + ": non-finite target position";
     if (task.kind != TaskKind::Position) {
-      if (!task.targetOrientation.coeffs().allFinite() ||
-          task.targetOrientation.norm() < 1e-9)
+      if (!task.targetOrientation.coeffs().allFinite() || task.targetOrientation.norm() < 1e-9)
         return which + ": invalid target orientation";
       if (positionOnly)
         return which + ": method " + std::string(methodName(o.method)) +
@@ -193,7 +191,6 @@ bool worse(const std::vector<double>& now, const std::vector<double>& before) {
   }
   return false;
 }
-
 
 void saveState(const IkData& data, IkData::State& s) {
   s.q = data.q;
@@ -302,7 +299,8 @@ IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& da
   for (;; ++it) {
     double total = detail::computeResiduals(model, tasks, data, options, result.residuals);
     if (jacobianMethod && it > 0) {
-      if (worse(levelErrors(tasks, data, result.residuals, data.levelError), data.backupLevelError)) {
+      if (worse(levelErrors(tasks, data, result.residuals, data.levelError),
+                data.backupLevelError)) {
         loadState(data.backup, data);
         detail::updateKinematics(model, tasks, data);
         total = detail::computeResiduals(model, tasks, data, options, result.residuals);

@@ -39,8 +39,8 @@ std::optional<Method> parseMethod(std::string_view name);  // the names above (+
 
 struct SolveOptions {
   Method method = Method::Prioritized;
-  int maxIterations = 0;            // 0 = the method's default (see defaultIterations)
-  double positionTolerance = 1e-4;  // metres: a position task is reached within this
+  int maxIterations = 0;               // 0 = the method's default (see defaultIterations)
+  double positionTolerance = 1e-4;     // metres: a position task is reached within this
   double orientationTolerance = 1e-3;  // radians
   double momentGain = 0.01;            // the course's reducer k (Moment)
   double maxPositionStep = 0.1;        // metres of task error taken per iteration
@@ -68,8 +68,8 @@ enum class IkStatus : std::uint8_t {
 std::string_view statusName(IkStatus s);  // "reached", "degraded", "unreachable", "invalid-input"
 
 struct TaskResidual {
-  double position = 0;  // metres (Position, Frame)
-  double angle = 0;     // radians (Orientation, Frame); Posture: |θ − θpref| over all DOFs
+  double position = 0;   // metres (Position, Frame)
+  double angle = 0;      // radians (Orientation, Frame); Posture: |θ − θpref| over all DOFs
   bool reached = false;  // within tolerance (Posture tasks always count as reached)
 };
 

@@ -116,7 +116,8 @@ std::optional<Task> taskAt(const TrajectoryTask& tr, double t) {
     i = n - 1;
   } else {
     i = static_cast<std::size_t>(std::upper_bound(tr.times.begin(), tr.times.end(), t) -
-                                 tr.times.begin()) - 1;
+                                 tr.times.begin()) -
+        1;
     const double span = tr.times[i + 1] - tr.times[i];
     u = span > 0 ? (t - tr.times[i]) / span : 0;
   }

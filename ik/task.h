@@ -66,8 +66,8 @@ struct TrajectoryTask {
   TaskKind kind = TaskKind::Position;  // Position, Orientation or Frame
   Effector effector;
   std::vector<double> times;
-  std::vector<Vec3> positions;      // Position / Frame
-  std::vector<Quat> orientations;   // Orientation / Frame
+  std::vector<Vec3> positions;     // Position / Frame
+  std::vector<Quat> orientations;  // Orientation / Frame
   int priority = 1;
   double weight = 1;
 };

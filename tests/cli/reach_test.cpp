@@ -45,7 +45,8 @@ Pose applyPoseJson(const Humanoid& h, const nlohmann::json& j) {
 
 TEST_CASE("hanim reach puts the course skeleton's wrist on the target and says so") {
   const std::string file = modelPath("course_skeleton.wrl");
-  const std::string pose = (std::filesystem::temp_directory_path() / "hanim_reach_pose.json").string();
+  const std::string pose =
+      (std::filesystem::temp_directory_path() / "hanim_reach_pose.json").string();
   auto r = runHanim("reach " + shellQuote(file) +
                     " --effector POIGNET_G. --target 0.35,1.2,0.3 --json -o " + shellQuote(pose));
   INFO(r.err);
@@ -55,7 +56,7 @@ TEST_CASE("hanim reach puts the course skeleton's wrist on the target and says s
   CHECK(j["tasks"][0]["position_residual"].get<double>() < 1e-4);
   std::ifstream in(pose);
   const auto pj = nlohmann::json::parse(in);
-  CHECK(pj["rotations"].contains("EPAULE G."));  // names as written
+  CHECK(pj["rotations"].contains("EPAULE G."));   // names as written
   CHECK(!pj["rotations"].contains("EPAULE D."));  // only joints that moved
   const Humanoid h = humanoidOf(file);
   const Pose p = applyPoseJson(h, pj);
@@ -76,14 +77,16 @@ TEST_CASE("hanim reach writes the solved scene, keeps --fix points, and reports 
   REQUIRE(r.exitCode == 0);
   const Humanoid solved = humanoidOf(out);  // the rotations are in the joints' fields now
   const Pose p = restPose(solved);
-  CHECK((ik::effectorPosition(solved, p, *ik::findEffector(solved, "l_wrist")) -
-         Vec3(0.4, 1.5, 0.3)).norm() < 1e-4);
+  CHECK(
+      (ik::effectorPosition(solved, p, *ik::findEffector(solved, "l_wrist")) - Vec3(0.4, 1.5, 0.3))
+          .norm() < 1e-4);
   CHECK((ik::effectorPosition(solved, p, rWrist) - r0).norm() < 1e-4);
 
   auto far = runHanim("reach " + shellQuote(file) + " --effector l_wrist --target 3,1,0 --json");
   CHECK(far.exitCode == 1);
   CHECK(nlohmann::json::parse(far.out)["status"] == "unreachable");
-  CHECK(runHanim("reach " + shellQuote(file) + " --effector nonesuch --target 0,1,0").exitCode == 2);
+  CHECK(runHanim("reach " + shellQuote(file) + " --effector nonesuch --target 0,1,0").exitCode ==
+        2);
   CHECK(runHanim("reach " + shellQuote(file) + " --effector l_wrist --target 0,1").exitCode == 2);
   CHECK(runHanim("reach " + shellQuote(file) + " --effector l_wrist --target 0,1,0 --method x")
             .exitCode == 2);

@@ -29,7 +29,8 @@ TEST_CASE("seating the course skeleton keeps the feet, reaches the seat, puts ha
   const Effector root = *findEffector(*h, "HumanoidRoot");
   CHECK(effectorPosition(*h, pose, root).y() == doctest::Approx(0.5).epsilon(2e-3));
   // Hands (POIGNET) within 2 cm of their targets just above the knees (GENOU).
-  for (const auto& [hand, knee] : {std::pair{"POIGNET G.", "GENOU G."}, {"POIGNET D.", "GENOU D."}}) {
+  for (const auto& [hand, knee] :
+       {std::pair{"POIGNET G.", "GENOU G."}, {"POIGNET D.", "GENOU D."}}) {
     CAPTURE(hand);
     const Vec3 k = effectorPosition(*h, pose, *findEffector(*h, knee));
     const Vec3 w = effectorPosition(*h, pose, *findEffector(*h, hand));

@@ -71,7 +71,8 @@ Stats run(const Humanoid& h, Method method, int count, int restarts) {
     const Task task = positionTask(wrist, effectorPosition(h, goal, wrist));
     setPose(model, restPose(h), data);
     const auto t0 = std::chrono::steady_clock::now();
-    const IkResult r = solve(model, std::span(&task, 1), data, {.method = method, .restarts = restarts});
+    const IkResult r =
+        solve(model, std::span(&task, 1), data, {.method = method, .restarts = restarts});
     s.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++s.total;
     s.iterations += r.iterations;
@@ -95,15 +96,15 @@ Stats run(const Humanoid& h, Method method, int count, int restarts) {
 void report(const char* file) {
   auto h = test::modelHumanoid(file);
   if (!h) return;
-  for (Method m : {Method::Moment, Method::Ccd, Method::Transpose, Method::Dls,
-                   Method::Prioritized}) {
+  for (Method m :
+       {Method::Moment, Method::Ccd, Method::Transpose, Method::Dls, Method::Prioritized}) {
     for (int restarts : {0, 10}) {
       if (m == Method::Moment && restarts > 0) continue;  // too slow to restart in a test
       const int count = m == Method::Moment ? 25 : 100;
       const Stats s = run(*h, m, count, restarts);
       const double rate = 100.0 * s.reached / s.total;
-      MESSAGE(std::string(file) << " " << methodName(m) << " restarts " << restarts
-                                << ": reached " << s.reached << "/" << s.total << " (" << rate
+      MESSAGE(std::string(file) << " " << methodName(m) << " restarts " << restarts << ": reached "
+                                << s.reached << "/" << s.total << " (" << rate
                                 << " %), mean iterations " << double(s.iterations) / s.total
                                 << ", mean " << 1e3 * s.seconds / s.total << " ms/solve");
       CHECK(s.worstViolation <= 1e-9);

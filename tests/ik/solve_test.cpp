@@ -64,9 +64,8 @@ TEST_CASE("every solver reaches a two-link target with the analytic angles, elbo
       CHECK(r.residuals[0].position <= 1e-4);
       const double t2 = angleOf(pose.rotation[elbow]), t1 = angleOf(pose.rotation[shoulder]);
       const double expect2 = std::copysign(std::acos(c2), startElbow);
-      const double expect1 =
-          std::atan2(target.y(), target.x()) -
-          std::atan2(kL2 * std::sin(expect2), kL1 + kL2 * std::cos(expect2));
+      const double expect1 = std::atan2(target.y(), target.x()) -
+                             std::atan2(kL2 * std::sin(expect2), kL1 + kL2 * std::cos(expect2));
       // CCD may swing the elbow through to the other branch; the others follow the start.
       if (m == Method::Ccd && std::signbit(t2) != std::signbit(expect2)) {
         MESSAGE("ccd switched elbow branch");
@@ -100,8 +99,8 @@ TEST_CASE("an unreachable target ends stretched, pointing at it, with status Unr
 TEST_CASE("a lower-priority task never disturbs a higher one") {
   auto h = test::modelHumanoid("loa2_humanoid.x3d");
   if (!h) return;
-  const std::vector<int> arm = chainJoints(*h, resolveJoint(*h, "l_sternoclavicular"),
-                                           resolveJoint(*h, "l_radiocarpal"));
+  const std::vector<int> arm =
+      chainJoints(*h, resolveJoint(*h, "l_sternoclavicular"), resolveJoint(*h, "l_radiocarpal"));
   REQUIRE(arm.size() == 5);  // sternoclavicular, acromioclavicular, shoulder, elbow, wrist
   const IkModel model = makeIkModel(*h, {.joints = arm});
   const Effector wrist = *findEffector(*h, "l_wrist"), elbow = *findEffector(*h, "l_elbow");
