@@ -5,6 +5,7 @@
 #include <libxml/parser.h>
 
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -50,7 +51,8 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   std::filesystem::path root =
       std::filesystem::path(HANIM_SOURCE_DIR) / ".." / "shared" / "models" / "external";
-  static std::vector<std::pair<std::string, std::string>> files;  // (name, bytes)
+  // A deque: the benchmarks keep pointers to its elements while it grows.
+  static std::deque<std::pair<std::string, std::string>> files;  // (name, bytes)
   for (const Input& in : kInputs) {
     std::string bytes = load(root / in.rel);
     if (bytes.empty()) {
