@@ -24,6 +24,10 @@ find_package(PNG QUIET)
 if(NOT PNG_FOUND)
   message(FATAL_ERROR "hanim_viewer: libpng (package libpng-dev) not found. ${_hanim_viewer_hint}")
 endif()
+find_package(nlohmann_json QUIET)
+if(NOT nlohmann_json_FOUND)
+  message(FATAL_ERROR "hanim_viewer: nlohmann_json (package nlohmann-json3-dev) not found. ${_hanim_viewer_hint}")
+endif()
 message(STATUS "hanim_viewer: Coin ${Coin_VERSION}, SoQt ${SoQt_VERSION}, Qt ${Qt5_VERSION}, OSMesa ${OSMESA_LIBRARY}")
 
 file(GLOB HANIM_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
@@ -36,4 +40,4 @@ target_include_directories(hanim_viewer PRIVATE ${OSMESA_INCLUDE_DIR})
 # Coin is public: the viewer's headers take SoNode* and return Sb* types.
 target_link_libraries(hanim_viewer
   PUBLIC ${OSMESA_LIBRARY} hanim::core Coin::Coin
-  PRIVATE SoQt::SoQt Qt5::Widgets Qt5::OpenGL PNG::PNG $<BUILD_INTERFACE:hanim_warnings>)
+  PRIVATE SoQt::SoQt Qt5::Widgets Qt5::OpenGL PNG::PNG nlohmann_json::nlohmann_json $<BUILD_INTERFACE:hanim_warnings>)

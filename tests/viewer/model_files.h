@@ -1,0 +1,66 @@
+// Reading model files for the viewer tests, and the file-side facts they are checked against.
+#pragma once
+
+#include <doctest/doctest.h>
+
+#include <cctype>
+#include <filesystem>
+#include <string>
+
+#include "hanim/humanoid.h"
+#include "parser/file_bytes.h"
+#include "parser/read.h"
+#include "tests/support/paths.h"
+#include "viewer/scene_geometry.h"
+
+namespace hanim::test {
+
+// readScene without its encoding-by-extension check (encodingFromExtension comes with the
+// writer branch, not yet on main). Switch to parser::readScene once it links.
+inline parser::ReadResult readModelFile(const std::string& path) {
+  std::string bytes, text, error;
+  REQUIRE_MESSAGE(parser::readFileBytes(path, bytes, std::size_t{1} << 30, error), error);
+  if (parser::isGzip(bytes))
+    REQUIRE(parser::gunzip(bytes, text, std::size_t{1} << 30, error));
+  else
+    text = std::move(bytes);
+  std::size_t i = text.rfind("\xef\xbb\xbf", 0) == 0 ? 3 : 0;
+  while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+  if (i < text.size() && text[i] == '<') return parser::readXml(text, path, {});
+  return parser::readClassic(text, path, {});
+}
+
+struct LoadedModel {
+  parser::Scene scene;
+  Humanoid humanoid;
+};
+
+inline LoadedModel loadModel(const std::filesystem::path& path) {
+  parser::ReadResult read = readModelFile(path.string());
+  REQUIRE_MESSAGE(read.ok(), path.string(), ": read errors");
+  Result<Humanoid> built = buildHumanoid(read.scene);
+  REQUIRE_MESSAGE(built.ok(), path.string(), ": humanoid errors");
+  return {std::move(read.scene), std::move(built.value)};
+}
+
+// The Shape instances below the humanoid that have a geometry the viewer draws, counted on the
+// file's own tree: the skeleton / humanoidBody / skin fields, then every `children` field (a
+// USE counts again, as it is drawn again). The joints / segments / sites lists are USE lists
+// of nodes already in the tree, so they are not followed.
+inline int countDrawableShapes(const parser::NodePtr& node) {
+  if (!node) return 0;
+  if (node->type == "Shape") {
+    const parser::Field* g = node->field("geometry");
+    return g && !g->value.nodes.empty() && g->value.nodes.front() &&
+                   viewer::isDrawableGeometryType(g->value.nodes.front()->type)
+               ? 1
+               : 0;
+  }
+  int count = 0;
+  for (const char* name : {"skeleton", "humanoidBody", "skin", "children"})
+    if (const parser::Field* f = node->field(name))
+      for (const parser::NodePtr& c : f->value.nodes) count += countDrawableShapes(c);
+  return count;
+}
+
+}  // namespace hanim::test

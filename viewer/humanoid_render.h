@@ -1,0 +1,45 @@
+// Headless pictures of a CoinHumanoid from a chosen side: what `hanim render` draws.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "viewer/coin_humanoid.h"
+#include "viewer/offscreen.h"
+
+class SbViewportRegion;
+class SoPerspectiveCamera;
+
+namespace hanim::viewer {
+
+// Where the camera looks from. H-Anim figures face +Z with +Y up, so Front looks along -Z,
+// Side along -X (the figure's left side faces the camera), Top down -Y (the figure's front at
+// the bottom of the picture); Viewpoint uses the file's first Viewpoint.
+enum class CameraView : std::uint8_t { Front, Side, Top, Viewpoint };
+
+std::optional<CameraView> cameraViewFromName(std::string_view name);  // front side top viewpoint
+std::string_view cameraViewName(CameraView view);
+
+// A perspective camera for `view`. Front/Side/Top are oriented, then fitted to `scene`'s bounding
+// box (viewAll); Viewpoint copies the first candidate's position, orientation and fieldOfView
+// (the smaller of the picture's two angles, as X3D says) with clipping planes around `scene`.
+// Returns nullptr and sets `error` for Viewpoint when there is none. The camera has refcount 0.
+SoPerspectiveCamera* makeCamera(CameraView view, SoNode* scene, const SbViewportRegion& viewport,
+                                const std::vector<ViewpointCandidate>& viewpoints,
+                                std::string* error = nullptr);
+
+struct HumanoidRenderOptions {
+  int width = 480;
+  int height = 640;
+  CameraView camera = CameraView::Front;
+  Color background{0.93f, 0.93f, 0.95f};
+  std::optional<bool> skeleton;  // the overlay; unset: shown only for files without geometry
+};
+
+// Renders the humanoid as its last update() left it. The result's viewVolume is the camera's,
+// so `project` maps world points (e.g. globals().worldCenters) to pixels of the image.
+RenderResult renderHumanoid(CoinHumanoid& humanoid, const HumanoidRenderOptions& options);
+
+}  // namespace hanim::viewer
