@@ -395,9 +395,26 @@ std::vector<std::string> CoinHumanoid::warnings() const {
 }
 
 SbBox3f CoinHumanoid::boundingBox() const {
+  // Coin's box of a group of differently rotated children is the box of an oriented box and
+  // grows well past the geometry; the union of each joint's (and the skin's) box stays tight.
+  SbBox3f box;
   SoGetBoundingBoxAction action(SbViewportRegion(640, 480));
-  action.apply(root_);
-  return action.getBoundingBox();
+  for (int i = 0; i < geometry_->getNumChildren(); ++i) {
+    action.apply(geometry_->getChild(i));
+    box.extendBy(action.getBoundingBox());
+  }
+  if (skeletonVisible()) {
+    const SbVec3f r(markerRadius_, markerRadius_, markerRadius_);
+    for (const Vec3& c : globals_.worldCenters) {
+      box.extendBy(toSb(c) - r);
+      box.extendBy(toSb(c) + r);
+    }
+    for (const Vec3& c : globals_.worldSites) {
+      box.extendBy(toSb(c) - r);
+      box.extendBy(toSb(c) + r);
+    }
+  }
+  return box;
 }
 
 }  // namespace hanim::viewer

@@ -1,7 +1,6 @@
 #include "viewer/humanoid_render.h"
 
 #include <Inventor/SbViewportRegion.h>
-#include <Inventor/actions/SoGetBoundingBoxAction.h>
 #include <Inventor/nodes/SoPerspectiveCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
@@ -33,19 +32,36 @@ std::string_view cameraViewName(CameraView view) {
   return "front";
 }
 
-SoPerspectiveCamera* makeCamera(CameraView view, SoNode* scene, const SbViewportRegion& viewport,
+namespace {
+
+// Near and far planes around `box` for a camera at `position` looking along `direction`.
+void clipAround(SoPerspectiveCamera& camera, const SbBox3f& box, const SbVec3f& position,
+                const SbVec3f& direction) {
+  if (box.isEmpty()) return;
+  const float radius = std::max((box.getMax() - box.getMin()).length() / 2, 1e-4f);
+  const float distance = direction.dot(box.getCenter() - position);
+  camera.nearDistance = std::max(distance - radius * 1.05f, radius * 0.01f);
+  camera.farDistance = std::max(distance + radius * 1.05f, radius * 0.02f);
+}
+
+}  // namespace
+
+SoPerspectiveCamera* makeCamera(CameraView view, const SbBox3f& box,
+                                const SbViewportRegion& viewport,
                                 const std::vector<ViewpointCandidate>& viewpoints,
                                 std::string* error) {
   constexpr float kHalfPi = std::numbers::pi_v<float> / 2;
+  const float aspect = viewport.getViewportAspectRatio();
   auto* camera = new SoPerspectiveCamera;
+  SbRotation orientation = SbRotation::identity();  // Coin's default looks down -Z
   switch (view) {
     case CameraView::Front:
-      break;  // Coin's default looks down -Z
+      break;
     case CameraView::Side:
-      camera->orientation = SbRotation(SbVec3f(0, 1, 0), kHalfPi);
+      orientation = SbRotation(SbVec3f(0, 1, 0), kHalfPi);
       break;
     case CameraView::Top:
-      camera->orientation = SbRotation(SbVec3f(1, 0, 0), -kHalfPi);
+      orientation = SbRotation(SbVec3f(1, 0, 0), -kHalfPi);
       break;
     case CameraView::Viewpoint: {
       if (viewpoints.empty()) {
@@ -57,24 +73,37 @@ SoPerspectiveCamera* makeCamera(CameraView view, SoNode* scene, const SbViewport
       const ViewpointCandidate& v = viewpoints.front();
       camera->position = v.position;
       camera->orientation = v.orientation;
-      const float aspect = viewport.getViewportAspectRatio();
       camera->heightAngle =
           aspect >= 1.0f ? v.fieldOfView : 2.0f * std::atan(std::tan(v.fieldOfView / 2) / aspect);
-      SoGetBoundingBoxAction box(viewport);
-      box.apply(scene);
-      const SbBox3f b = box.getBoundingBox();
-      if (!b.isEmpty()) {
-        SbVec3f direction;
-        v.orientation.multVec(SbVec3f(0, 0, -1), direction);
-        const float radius = (b.getMax() - b.getMin()).length() / 2;
-        const float distance = direction.dot(b.getCenter() - v.position);
-        camera->nearDistance = std::max(distance - radius * 1.05f, radius * 0.01f);
-        camera->farDistance = std::max(distance + radius * 1.05f, radius * 0.02f);
-      }
+      SbVec3f direction;
+      v.orientation.multVec(SbVec3f(0, 0, -1), direction);
+      clipAround(*camera, box, v.position, direction);
       return camera;
     }
   }
-  camera->viewAll(scene, viewport);
+  camera->orientation = orientation;
+  if (box.isEmpty()) return camera;
+  // Camera axes in world space; the box's corners relative to its centre in those axes.
+  SbVec3f right, up, back;
+  orientation.multVec(SbVec3f(1, 0, 0), right);
+  orientation.multVec(SbVec3f(0, 1, 0), up);
+  orientation.multVec(SbVec3f(0, 0, 1), back);
+  const float tanHalfHeight = std::tan(camera->heightAngle.getValue() / 2) * 0.95f;
+  const float tanHalfWidth = tanHalfHeight * aspect;
+  const SbVec3f centre = box.getCenter();
+  float distance = 0.0f;
+  for (int corner = 0; corner < 8; ++corner) {
+    const SbVec3f p((corner & 1 ? box.getMax() : box.getMin())[0],
+                    (corner & 2 ? box.getMax() : box.getMin())[1],
+                    (corner & 4 ? box.getMax() : box.getMin())[2]);
+    const SbVec3f d = p - centre;
+    // Visible when |x| <= tan * (D - z), with z towards the camera.
+    const float z = d.dot(back);
+    distance = std::max({distance, z + std::abs(d.dot(right)) / tanHalfWidth,
+                         z + std::abs(d.dot(up)) / tanHalfHeight});
+  }
+  camera->position = centre + back * distance;
+  clipAround(*camera, box, camera->position.getValue(), -back);
   return camera;
 }
 
@@ -85,10 +114,10 @@ RenderResult renderHumanoid(CoinHumanoid& humanoid, const HumanoidRenderOptions&
                                   static_cast<short>(options.height));
   RenderResult result;
   std::string error;
-  SoPerspectiveCamera* camera =
-      options.width > 0 && options.height > 0
-          ? makeCamera(options.camera, humanoid.root(), viewport, humanoid.viewpoints(), &error)
-          : nullptr;
+  SoPerspectiveCamera* camera = options.width > 0 && options.height > 0
+                                    ? makeCamera(options.camera, humanoid.boundingBox(), viewport,
+                                                 humanoid.viewpoints(), &error)
+                                    : nullptr;
   if (!camera) {
     result.error = error.empty() ? "renderHumanoid: image size must be positive" : error;
   } else {

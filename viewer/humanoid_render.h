@@ -1,6 +1,8 @@
 // Headless pictures of a CoinHumanoid from a chosen side: what `hanim render` draws.
 #pragma once
 
+#include <Inventor/SbBox.h>
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -22,11 +24,13 @@ enum class CameraView : std::uint8_t { Front, Side, Top, Viewpoint };
 std::optional<CameraView> cameraViewFromName(std::string_view name);  // front side top viewpoint
 std::string_view cameraViewName(CameraView view);
 
-// A perspective camera for `view`. Front/Side/Top are oriented, then fitted to `scene`'s bounding
-// box (viewAll); Viewpoint copies the first candidate's position, orientation and fieldOfView
-// (the smaller of the picture's two angles, as X3D says) with clipping planes around `scene`.
-// Returns nullptr and sets `error` for Viewpoint when there is none. The camera has refcount 0.
-SoPerspectiveCamera* makeCamera(CameraView view, SoNode* scene, const SbViewportRegion& viewport,
+// A perspective camera for `view`. Front/Side/Top are oriented, then placed so that `box` fills
+// the picture with a 5 % margin (every corner inside the view); Viewpoint copies the first
+// candidate's position, orientation and fieldOfView (the smaller of the picture's two angles,
+// as X3D says). Clipping planes enclose `box`. Returns nullptr and sets `error` for Viewpoint
+// when there is none. The camera has refcount 0.
+SoPerspectiveCamera* makeCamera(CameraView view, const SbBox3f& box,
+                                const SbViewportRegion& viewport,
                                 const std::vector<ViewpointCandidate>& viewpoints,
                                 std::string* error = nullptr);
 

@@ -117,14 +117,16 @@ TEST_CASE("corpus files: joints, shapes, viewpoints and missing textures") {
     int viewpoints;
     bool textureMissing;
   };
-  // Viewpoint counts from the files: nancy's Humanoid lists 4, BoxMan has 5, Jin 1.
+  // Viewpoint counts from the files: nancy's Humanoid lists 4, BoxMan has 5, Jin 1, the scaled
+  // Jin 10 in a top-level Group. BoxMan's one texture (a button) is not the humanoid's.
   const Case cases[] = {{"freewrl/nancy_h-anim.wrl", 4, true},
-                        {"h3dapi/BoxMan.x3d", 5, true},
+                        {"h3dapi/BoxMan.x3d", 5, false},
                         {"mccf/KoreanCharacter01Jin.x3d", 1, true},
                         {"hanimskinskeleton/JinComplete.x3d", 0, true},
-                        {"hanimskinskeleton/JinScaledV2L1LOA4Humanoid.x3d", 0, false}};
+                        {"hanimskinskeleton/JinScaledV2L1LOA4Humanoid.x3d", 10, false}};
   for (const Case& c : cases) {
-    CAPTURE(c.path);
+    const std::string path = c.path;
+    CAPTURE(path);
     const test::LoadedModel model = test::loadModel(test::external(c.path));
     CoinHumanoid coin(model.humanoid, model.scene);
     CHECK(countPaths(coin.geometry(), SoMatrixTransform::getClassTypeId()) >=
