@@ -9,9 +9,6 @@
 #include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/nodes/SoSphere.h>
 #include <doctest/doctest.h>
-#include <poll.h>
-#include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,10 +22,9 @@
 #include <thread>
 #include <vector>
 
+#include "tests/viewer/xvfb.h"
 #include "viewer/image_stats.h"
 #include "viewer/png_file.h"
-
-extern char** environ;
 
 namespace hanim::viewer {
 namespace {
@@ -36,90 +32,6 @@ namespace {
 constexpr const char* kChildVariable = "HANIM_VIEWER_WINDOW_CHILD";
 constexpr const char* kCaseName = "the SoQt window shows a red sphere under Xvfb";
 const Color kBackground{0.1f, 0.1f, 0.3f};
-
-std::string findInPath(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  std::string entries = path ? path : "/usr/bin:/bin";
-  std::size_t start = 0;
-  while (start <= entries.size()) {
-    const std::size_t end = std::min(entries.find(':', start), entries.size());
-    const std::filesystem::path candidate =
-        std::filesystem::path(entries.substr(start, end - start)) / program;
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
-    start = end + 1;
-  }
-  return {};
-}
-
-// posix_spawn rather than fork: this process may already run OSMesa's worker threads.
-pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>& extraEnv,
-            posix_spawn_file_actions_t* actions = nullptr) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  std::vector<std::string> envStrings(extraEnv);
-  for (char** e = environ; *e; ++e) {
-    const std::string entry = *e;
-    bool overridden = false;
-    for (const std::string& extra : extraEnv)
-      overridden |= entry.compare(0, extra.find('=') + 1, extra, 0, extra.find('=') + 1) == 0;
-    if (!overridden) envStrings.push_back(entry);
-  }
-  std::vector<char*> envp;
-  for (std::string& e : envStrings) envp.push_back(e.data());
-  envp.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], actions, nullptr, argv.data(), envp.data()) != 0) return -1;
-  return pid;
-}
-
-// Waits up to `timeout` for `pid`; kills it (that pid only) when it overruns. Returns the exit
-// status as waitpid gives it, or -1 on timeout.
-int waitFor(pid_t pid, std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  int status = 0;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (::waitpid(pid, &status, WNOHANG) == pid) return status;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, &status, 0);
-  return -1;
-}
-
-// A private X server on the first free display number (Xvfb picks it and reports it through
-// -displayfd once it accepts connections).
-struct Xvfb {
-  pid_t pid = -1;
-  std::string display;
-
-  bool start(const std::string& binary) {
-    int fds[2];
-    if (::pipe(fds) != 0) return false;
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addclose(&actions, fds[0]);
-    pid = spawn({binary, "-displayfd", std::to_string(fds[1]), "-screen", "0", "1024x768x24",
-                 "-nolisten", "tcp"},
-                {}, &actions);
-    posix_spawn_file_actions_destroy(&actions);
-    ::close(fds[1]);
-    std::string number;
-    pollfd pfd{fds[0], POLLIN, 0};
-    char c = 0;
-    while (pid > 0 && ::poll(&pfd, 1, 10000) > 0 && ::read(fds[0], &c, 1) == 1 && c != '\n')
-      number += c;
-    ::close(fds[0]);
-    if (number.empty()) return false;
-    display = ":" + number;
-    return true;
-  }
-  ~Xvfb() {
-    if (pid <= 0) return;
-    ::kill(pid, SIGTERM);
-    if (waitFor(pid, std::chrono::seconds(5)) == -1) MESSAGE("Xvfb had to be killed");
-  }
-};
 
 SoSeparator* redSphere() {
   auto* root = new SoSeparator;
