@@ -14,13 +14,24 @@ option(HANIM_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON
 option(HANIM_BUILD_TESTS "Build the doctest suites" ON)
 option(HANIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HANIM_WERROR "Treat warnings as errors" OFF)
+option(HANIM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; implies ASan+UBSan)" OFF)
 message(STATUS "hanim: HANIM_BUILD_VIEWER=${HANIM_BUILD_VIEWER} HANIM_BUILD_BENCHMARKS=${HANIM_BUILD_BENCHMARKS} "
-               "HANIM_BUILD_TESTS=${HANIM_BUILD_TESTS} HANIM_SANITIZE=${HANIM_SANITIZE} HANIM_WERROR=${HANIM_WERROR}")
+               "HANIM_BUILD_TESTS=${HANIM_BUILD_TESTS} HANIM_SANITIZE=${HANIM_SANITIZE} HANIM_WERROR=${HANIM_WERROR} "
+               "HANIM_BUILD_FUZZERS=${HANIM_BUILD_FUZZERS}")
+if(HANIM_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HANIM_BUILD_FUZZERS needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure a separate build folder with -DCMAKE_CXX_COMPILER=clang++ "
+                        "-DCMAKE_C_COMPILER=clang (scripts/fuzz does that)")
+  endif()
+  # Coverage feedback needs every library instrumented, not only the fuzz entry points.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 add_library(hanim_warnings INTERFACE)
-target_compile_options(hanim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+target_compile_options(hanim_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>
                        $<$<BOOL:${HANIM_WERROR}>:-Werror>)
-if(HANIM_SANITIZE)
+if(HANIM_SANITIZE OR HANIM_BUILD_FUZZERS)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -54,6 +65,9 @@ if(HANIM_BUILD_TESTS)
 endif()
 if(HANIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(HANIM_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 include(GNUInstallDirs)
