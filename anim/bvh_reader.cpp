@@ -1,6 +1,7 @@
 // BVH reader: a hand-written tokenizer (line/column on every token, no allocation per token) and
 // an iterative parser (an explicit stack, so deep hierarchies cannot overflow the call stack).
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -400,7 +401,9 @@ class Reader {
             "Frame Time must be positive, found " + std::string(v.text));
 
     const std::size_t channels = m_.channelCount();
-    if (channels > 0 && frames > limits_.maxValues / channels) {
+    // Without channels a frame holds no value, but callers still loop over frameCount frames:
+    // count each frame as at least one value so a huge Frames line is refused either way.
+    if (frames > limits_.maxValues / std::max<std::size_t>(channels, 1)) {
       error("bvh-too-many-values", v.loc,
             std::to_string(frames) + " frames × " + std::to_string(channels) +
                 " channels is more than the limit of " + std::to_string(limits_.maxValues) +

@@ -30,6 +30,32 @@ constexpr auto kX3dClasses = makeClasses(true);
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
+// Length of the well-formed UTF-8 sequence at s[i] (a byte >= 0x80), or 0 (RFC 3629: no
+// overlong forms, no surrogates, nothing above U+10FFFF).
+std::size_t utf8Length(const char* s, std::size_t i, std::size_t n) {
+  auto at = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
+  const unsigned char c = at(0);
+  std::size_t len;
+  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) {
+    len = 2;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    len = 3;
+    if (c == 0xE0) lo = 0xA0;
+    if (c == 0xED) hi = 0x9F;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    len = 4;
+    if (c == 0xF0) lo = 0x90;
+    if (c == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + len > n || at(1) < lo || at(1) > hi) return 0;
+  for (std::size_t k = 2; k < len; ++k)
+    if (at(k) < 0x80 || at(k) > 0xBF) return 0;
+  return len;
+}
+
 }  // namespace
 
 std::string unescapeString(const Token& t) {
@@ -137,6 +163,7 @@ Token ClassicLexer::scan() {
         ++pos_;
         const std::size_t first = pos_;
         bool closed = false;
+        bool badUtf8 = false;  // reported once per string
         while (pos_ < n) {
           char ch = s[pos_];
           if (ch == '"') {
@@ -147,6 +174,18 @@ Token ClassicLexer::scan() {
             t.escaped = true;
             ++pos_;
             ch = s[pos_];
+          }
+          if (static_cast<unsigned char>(ch) >= 0x80) {
+            // Strings are UTF-8 (the header says utf8): kept as written, but say where not.
+            const std::size_t len = utf8Length(s, pos_, n);
+            if (len == 0 && !badUtf8) {
+              badUtf8 = true;
+              diags_.warning("invalid-utf8", file_, locAt(pos_),
+                             "invalid UTF-8 in a string (byte " +
+                                 std::to_string(static_cast<unsigned char>(ch)) +
+                                 "); kept as written");
+            }
+            pos_ += len > 1 ? len - 1 : 0;  // continuation bytes are never '"', '\\' or a line end
           }
           if (ch == '\n') {
             newline(pos_ + 1);

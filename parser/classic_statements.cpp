@@ -82,6 +82,14 @@ void ClassicParser::parseProto(const Token& kw) {
     return;
   }
   Token openTok = lex_->next();
+  // A PROTO body is one more level of nesting: PROTOs declared inside PROTOs recurse here.
+  if (depth_ >= options_.limits.maxNestingDepth) {
+    error("nesting-too-deep", kw.loc,
+          "PROTO declarations and nodes nested more than " +
+              std::to_string(options_.limits.maxNestingDepth) + " deep; reading stopped");
+    fatal_ = true;
+    return;
+  }
   Scope& outer = scope();
   Scope inner;
   inner.body = &p->body;
@@ -89,7 +97,9 @@ void ClassicParser::parseProto(const Token& kw) {
   inner.parent = &outer;
   scopes_.push_back(&inner);
   openProtos_.push_back(p.get());
+  ++depth_;
   parseStatements(inner, true);
+  --depth_;
   if (lex_->peek().is(TokenKind::RBrace))
     lex_->next();
   else

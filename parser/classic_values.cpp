@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "parser/detail/classic_parser.h"
+#include "parser/detail/number_range.h"
 
 namespace hanim::parser::detail {
 namespace {
@@ -33,10 +34,13 @@ bool parseInteger(std::string_view s, double& out) {
   return true;
 }
 
-bool parseDouble(std::string_view s, double& out) {
+// `range`: set when the number is well formed but out of a double's range (1e400, 1e-400).
+bool parseDouble(std::string_view s, double& out, bool* range = nullptr) {
   if (!s.empty() && s[0] == '+') s.remove_prefix(1);
   if (s.empty() || s[0] == '+') return false;
   auto r = std::from_chars(s.data(), s.data() + s.size(), out, std::chars_format::general);
+  if (range && r.ec == std::errc::result_out_of_range && r.ptr == s.data() + s.size())
+    *range = true;
   return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
@@ -76,7 +80,18 @@ bool ClassicParser::parseNumber(FieldType single, double& out, const Token& name
       }
     }
   } else {
-    ok = parseDouble(t.text, out);
+    bool range = false;
+    ok = parseDouble(t.text, out, &range);
+    if (range && !decimalOverflows(t.text)) {
+      warning("number-underflow", t.loc,
+              "number '" + std::string(t.text) + "' is too close to zero for a double; read as 0");
+      out = 0;
+      ok = true;
+    } else if (range) {
+      error("bad-number", t.loc,
+            "number '" + std::string(t.text) + "' is out of range (too large for a double)");
+      return false;
+    }
   }
   if (!ok) {
     error("bad-number", t.loc, "bad number '" + std::string(t.text) + "'");

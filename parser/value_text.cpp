@@ -3,6 +3,9 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+
+#include "parser/detail/number_range.h"
 
 namespace hanim::parser {
 namespace {
@@ -40,13 +43,31 @@ void addIssue(std::vector<ValueTextIssue>* issues, Severity s, const char* code,
   if (issues) issues->push_back({s, code, offset, std::move(message)});
 }
 
-bool parseDouble(std::string_view tok, double& v) {
+enum class NumberStatus { Ok, Bad, NotFinite, Overflow, Underflow };
+
+NumberStatus parseDouble(std::string_view tok, double& v) {
   const char* b = tok.data();
   const char* e = b + tok.size();
   // from_chars rejects a leading '+', which X3D (like strtod) allows.
   if (b != e && *b == '+' && b + 1 != e && *(b + 1) != '-' && *(b + 1) != '+') ++b;
   auto [p, ec] = std::from_chars(b, e, v, std::chars_format::general);
-  return ec == std::errc() && p == e;
+  if (p != e) return NumberStatus::Bad;
+  if (ec == std::errc::result_out_of_range) {
+    if (detail::decimalOverflows(tok)) return NumberStatus::Overflow;
+    v = 0;
+    return NumberStatus::Underflow;
+  }
+  if (ec != std::errc()) return NumberStatus::Bad;
+  // from_chars also reads "nan", "inf" and "infinity", which are not X3D numbers.
+  return std::isfinite(v) ? NumberStatus::Ok : NumberStatus::NotFinite;
+}
+
+// A count or size for a message, without converting an out-of-range double to an integer.
+std::string countText(double v) {
+  if (v >= 0 && v < 9.0e15) return std::to_string(static_cast<long long>(v));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
 }
 
 bool parseInteger(std::string_view tok, double& v) {
@@ -70,8 +91,8 @@ bool parseInteger(std::string_view tok, double& v) {
   return true;
 }
 
-std::string ordinalCount(std::size_t n, std::string_view what) {
-  return std::to_string(n) + " " + std::string(what) + (n == 1 ? "" : "s");
+std::string ordinalCount(double n, std::string_view what) {
+  return countText(n) + " " + std::string(what) + (n == 1 ? "" : "s");
 }
 
 bool parseNumbers(std::string_view text, FieldType type, FieldValue& out,
@@ -107,9 +128,26 @@ bool parseNumbers(std::string_view text, FieldType type, FieldValue& out,
         addIssue(issues, Severity::Error, "bad-number", at, quoted(tok) + " is not an integer");
         return false;
       }
-    } else if (!parseDouble(tok, v)) {
-      addIssue(issues, Severity::Error, "bad-number", at, quoted(tok) + " is not a number");
-      return false;
+    } else {
+      switch (parseDouble(tok, v)) {
+        case NumberStatus::Ok:
+          break;
+        case NumberStatus::Underflow:
+          addIssue(issues, Severity::Warning, "number-underflow", at,
+                   quoted(tok) + " is too close to zero for a double; read as 0");
+          break;
+        case NumberStatus::Overflow:
+          addIssue(issues, Severity::Error, "bad-number", at,
+                   quoted(tok) + " is out of range (too large for a double)");
+          return false;
+        case NumberStatus::NotFinite:
+          addIssue(issues, Severity::Error, "bad-number", at,
+                   quoted(tok) + " is not a number (X3D has no NaN or infinity)");
+          return false;
+        case NumberStatus::Bad:
+          addIssue(issues, Severity::Error, "bad-number", at, quoted(tok) + " is not a number");
+          return false;
+      }
     }
     out.numbers.push_back(v);
   }
@@ -131,9 +169,8 @@ bool parseNumbers(std::string_view text, FieldType type, FieldValue& out,
       double pixels = w * h;
       if (pixels > static_cast<double>(n - i - 3)) {
         addIssue(issues, Severity::Error, "wrong-count", text.size(),
-                 "SFImage " + std::to_string(static_cast<long long>(w)) + "x" +
-                     std::to_string(static_cast<long long>(h)) + " needs " +
-                     ordinalCount(static_cast<std::size_t>(pixels), "pixel") + ", got " +
+                 "SFImage " + countText(w) + "x" + countText(h) + " needs " +
+                     ordinalCount(pixels, "pixel") + ", got " +
                      std::to_string(n - i - 3));
         return false;
       }

@@ -15,7 +15,9 @@
 namespace hanim::parser {
 
 // One problem found in a value. Codes:
-//   bad-number           a token that is not a number (or not an integer for SFInt32/SFImage)
+//   bad-number           a token that is not a number (or not an integer for SFInt32/SFImage),
+//                        NaN / infinity, or a number too large for a double (1e400)
+//   number-underflow     a number too close to zero for a double (1e-400), read as 0 [warning]
 //   bad-bool             neither true nor false
 //   uppercase-bool       TRUE / FALSE (classic spelling), accepted           [warning]
 //   wrong-count          too few / too many numbers for the type

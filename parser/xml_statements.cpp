@@ -363,6 +363,7 @@ NodePtr XmlReader::defineNode(const std::string& def, SourceLoc loc) {
   auto fw = s.forward.find(def);
   if (fw != s.forward.end()) {
     n = std::move(fw->second.placeholder);  // earlier USEs already point at this node
+    s.resolvedForward = true;
     if (!forwardUseAllowed_)
       warning("use-before-def", fw->second.loc,
               "USE '" + def + "' before its DEF at " + std::to_string(loc.line) + ":" +
@@ -388,21 +389,85 @@ NodePtr XmlReader::useNode(const std::string& use, SourceLoc loc) {
       error("use-cycle", loc, "USE '" + use + "' inside the node it names");
       return nullptr;
     }
+    uses_.push_back({open_.empty() ? nullptr : open_.back(), it->second.get(), loc});
     return it->second;
   }
   // Not (yet) defined: a placeholder that the next DEF of the name fills in, or that stays
   // a reference to an IMPORTed node (empty type, def = the name), or is an error at the end.
+  const Node* parent = open_.empty() ? nullptr : open_.back();
   auto fw = s.forward.find(use);
-  if (fw != s.forward.end()) return fw->second.placeholder;
+  if (fw != s.forward.end()) {
+    uses_.push_back({parent, fw->second.placeholder.get(), loc});
+    return fw->second.placeholder;
+  }
   auto n = std::make_shared<Node>();
   n->def = use;
   n->loc = loc;
   s.forward.emplace(use, XmlScope::Forward{n, loc});
+  uses_.push_back({parent, n.get(), loc});
   return n;
+}
+
+void XmlReader::cutUseCycles(XmlScope& s) {
+  std::unordered_map<const Node*, int> color;  // 1 = on the current path, 2 = done
+  struct Frame {
+    Node* node;
+    std::size_t field = 0, index = 0;  // fields first, then userFields
+  };
+  auto nodesAt = [](Node& n, std::size_t f) -> std::vector<NodePtr>* {
+    if (f < n.fields.size()) return &n.fields[f].value.nodes;
+    f -= n.fields.size();
+    return f < n.userFields.size() ? &n.userFields[f].value.nodes : nullptr;
+  };
+  auto visit = [&](Node* root) {
+    if (!root || color[root]) return;
+    color[root] = 1;
+    std::vector<Frame> path{{root}};
+    while (!path.empty()) {
+      Frame& fr = path.back();
+      std::vector<NodePtr>* nodes = nodesAt(*fr.node, fr.field);
+      if (!nodes) {
+        color[fr.node] = 2;
+        path.pop_back();
+        continue;
+      }
+      if (fr.index >= nodes->size()) {
+        ++fr.field;
+        fr.index = 0;
+        continue;
+      }
+      Node* c = (*nodes)[fr.index].get();
+      int& cc = color[c];
+      if (c && cc == 1) {
+        SourceLoc loc = fr.node->loc;
+        for (const UseSite& u : uses_)
+          if (u.parent == fr.node && u.used == c) loc = u.loc;
+        error("use-cycle", loc,
+              "this USE makes " + (c->def.empty() ? c->type : "DEF '" + c->def + "'") +
+                  " contain itself (through a USE before its DEF); the USE is dropped");
+        nodes->erase(nodes->begin() + static_cast<std::ptrdiff_t>(fr.index));
+        continue;
+      }
+      ++fr.index;
+      if (c && cc == 0) {
+        cc = 1;
+        path.push_back({c});
+      }
+    }
+  };
+  for (Statement& st : s.body->statements) {
+    if (NodePtr* n = std::get_if<NodePtr>(&st)) {
+      visit(n->get());
+    } else if (auto* p = std::get_if<std::shared_ptr<ProtoDecl>>(&st)) {
+      for (FieldDecl& d : (*p)->interface)
+        for (NodePtr& n : d.value.nodes) visit(n.get());
+    }
+  }
 }
 
 void XmlReader::closeScope() {
   XmlScope& s = scopes_.back();
+  if (s.resolvedForward) cutUseCycles(s);
   std::vector<std::pair<SourceLoc, std::string>> undefined;
   for (auto& [name, fw] : s.forward)
     if (!s.imported.count(name)) undefined.emplace_back(fw.loc, name);
