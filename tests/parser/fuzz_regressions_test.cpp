@@ -1,0 +1,58 @@
+// Every input in fuzz/regressions/fuzz_classic and fuzz_xml is read again by the reader it broke,
+// with the fuzzers' small limits and with the default ones: no crash, no sanitizer report, a
+// finite acyclic scene and located diagnostics.
+#include <doctest/doctest.h>
+
+#include <unordered_set>
+
+#include "parser/read.h"
+#include "tests/support/fuzz_regressions.h"
+
+using namespace hanim::parser;
+
+namespace {
+
+ReadOptions fuzzerOptions() {  // as in fuzz/fuzz_classic.cpp and fuzz_xml.cpp
+  ReadOptions o;
+  o.limits.maxNestingDepth = 200;
+  o.limits.maxTokens = 1000 * 1000;
+  o.limits.maxProtoDepth = 16;
+  o.resolveExternProtos = false;
+  return o;
+}
+
+void checkResult(const ReadResult& r, std::size_t size, bool located) {
+  std::size_t nodes = 0;
+  forEachNode(r.scene.body, [&](const NodePtr&) { ++nodes; });
+  CHECK(nodes <= size);
+  for (const Diagnostic& d : r.diagnostics.all()) {
+    CHECK_FALSE(d.code.empty());
+    if (located) CHECK_MESSAGE(d.loc.line >= 1, format(d));
+  }
+}
+
+template <typename Read>
+void readAll(const char* target, Read read, bool located) {
+  const auto files = hanim::test::fuzzRegressions(target);
+  MESSAGE(files.size() << " inputs in fuzz/regressions/" << target);
+  for (const auto& f : files) {
+    CAPTURE(f.string());
+    const std::string text = hanim::test::fuzzInput(f);
+    ReadOptions defaults;
+    defaults.resolveExternProtos = false;
+    for (const ReadOptions& o : {fuzzerOptions(), defaults}) {
+      ReadResult r = read(text, f.filename().string(), o);
+      checkResult(r, text.size(), located);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("every classic fuzz regression input is read without a crash") {
+  readAll("fuzz_classic", readClassic, true);
+}
+
+TEST_CASE("every XML fuzz regression input is read without a crash") {
+  readAll("fuzz_xml", readXml, false);
+}
