@@ -15,7 +15,9 @@ namespace hanim::parser {
 struct ReadLimits {
   std::size_t maxFileBytes = std::size_t{1} << 30;         // after decompression
   std::size_t maxTokens = std::size_t{200} * 1000 * 1000;  // classic encoding
-  int maxNestingDepth = 1000;                              // node / element nesting
+  // Node / element nesting. The classic reader recurses per level (about 10 KB of stack under
+  // ASan, so 1000 levels overflowed it); libxml2 stops XML at 256 levels anyway.
+  int maxNestingDepth = 256;
   int maxProtoDepth = 64;                                  // PROTO-in-PROTO instantiation chain
   int maxExternDepth = 8;                                  // EXTERNPROTO files reading others
 };

@@ -34,7 +34,7 @@ void checkResult(const ReadResult& r, std::size_t size, bool located) {
 template <typename Read>
 void readAll(const char* target, Read read, bool located) {
   const auto files = hanim::test::fuzzRegressions(target);
-  MESSAGE(files.size() << " inputs in fuzz/regressions/" << target);
+  MESSAGE(files.size() << " inputs in fuzz/regressions/" << std::string(target));
   for (const auto& f : files) {
     CAPTURE(f.string());
     const std::string text = hanim::test::fuzzInput(f);

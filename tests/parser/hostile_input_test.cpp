@@ -75,9 +75,9 @@ TEST_CASE("an XML entity bomb (billion laughs) is not expanded") {
   INFO(diagnosticsText(r));
   // A billion "lol"s would be 3 GB; whatever the reader keeps, it is the size of the file.
   CHECK(allSceneText(r).size() < doc.size() * 4);
-  const Diagnostic* d = r.diagnostics.find("entity-reference");
-  REQUIRE(d != nullptr);
-  CHECK(d->loc.line == 14);
+  // libxml2 (no entity substitution, its amplification checks on) refuses the document at the
+  // first reference to the bomb.
+  checkAt(r, "entity-loop", 15, 25);
 }
 
 TEST_CASE("an XML external entity is never read") {
@@ -97,7 +97,7 @@ TEST_CASE("an XML external entity is never read") {
   REQUIRE(r.diagnostics.hasErrors());
   const Diagnostic& e = *std::find_if(r.diagnostics.all().begin(), r.diagnostics.all().end(),
                                       [](const Diagnostic& x) { return x.severity == Severity::Error; });
-  CHECK(e.loc.line == 4);
+  CHECK(e.loc.line == 5);
 }
 
 TEST_CASE("a million nested Groups stop at the nesting limit, classic") {
@@ -106,8 +106,8 @@ TEST_CASE("a million nested Groups stop at the nesting limit, classic") {
                            repeat("] } ", n);
   ReadResult r;
   CHECK(seconds([&] { r = readClassic(text, "t.wrl", {}); }) < 10.0);
-  // The 1001st Group (0-based 1000) is where the default limit of 1000 levels is hit.
-  checkAt(r, "nesting-too-deep", 2, 1000 * 19 + 1);
+  // The 257th Group (0-based 256) is where the default limit of 256 levels is hit.
+  checkAt(r, "nesting-too-deep", 2, 256 * 19 + 1);
   CHECK(r.diagnostics.errorCount() == 1);  // a fatal error: nothing after it is noise
 }
 
@@ -116,7 +116,7 @@ TEST_CASE("a million nested PROTO declarations stop at the nesting limit, classi
   const std::string text = "#VRML V2.0 utf8\n" + repeat("PROTO P [] { ", n) + repeat("} ", n);
   ReadResult r;
   CHECK(seconds([&] { r = readClassic(text, "t.wrl", {}); }) < 10.0);
-  checkAt(r, "nesting-too-deep", 2, 1000 * 13 + 1);
+  checkAt(r, "nesting-too-deep", 2, 256 * 13 + 1);
 }
 
 TEST_CASE("a million nested Groups stop at the nesting limit, XML") {
@@ -125,8 +125,9 @@ TEST_CASE("a million nested Groups stop at the nesting limit, XML") {
   ReadResult r;
   CHECK(seconds([&] { r = xml(text); }) < 10.0);
   INFO(diagnosticsText(r));
-  // libxml2 itself stops at 256 levels (no XML_PARSE_HUGE).
-  checkAt(r, "too-deep", 1, 0);
+  // libxml2 itself stops at 256 levels (no XML_PARSE_HUGE): <X3D> and <Scene> are two, so the
+  // 255th Group is one too many; libxml2 reports the column after its start tag.
+  checkAt(r, "too-deep", 1, static_cast<unsigned>(kXmlHead.size() + 255 * 7 + 1));
   // Below libxml2's limit, ReadLimits::maxNestingDepth decides.
   ReadOptions o;
   o.limits.maxNestingDepth = 100;
@@ -237,7 +238,7 @@ TEST_CASE("invalid UTF-8 in strings is a located warning") {
   // Classic: the string is kept as written, the warning points at the bad byte.
   ReadResult c = readClassic("#VRML V2.0 utf8\nWorldInfo {\n  title \"caf\xC3\xA9 \xFF\xFE\" }\n",
                              "t.wrl", {});
-  checkAt(c, "invalid-utf8", 3, 15);
+  checkAt(c, "invalid-utf8", 3, 16);
   CHECK(c.diagnostics.warningCount() == 1);  // once per string
   CHECK_FALSE(c.diagnostics.hasErrors());
   // Overlong forms and surrogates are invalid too; good UTF-8 gives nothing.
