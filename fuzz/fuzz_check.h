@@ -20,8 +20,8 @@ namespace hanim::fuzz {
   std::abort();
 }
 
-#define HANIM_FUZZ_CHECK(cond, ...) \
-  do {                              \
+#define HANIM_FUZZ_CHECK(cond, ...)                                     \
+  do {                                                                  \
     if (!(cond)) ::hanim::fuzz::fail(#cond __VA_OPT__(, ) __VA_ARGS__); \
   } while (0)
 

@@ -18,8 +18,8 @@ struct ReadLimits {
   // Node / element nesting. The classic reader recurses per level (about 10 KB of stack under
   // ASan, so 1000 levels overflowed it); libxml2 stops XML at 256 levels anyway.
   int maxNestingDepth = 256;
-  int maxProtoDepth = 64;                                  // PROTO-in-PROTO instantiation chain
-  int maxExternDepth = 8;                                  // EXTERNPROTO files reading others
+  int maxProtoDepth = 64;  // PROTO-in-PROTO instantiation chain
+  int maxExternDepth = 8;  // EXTERNPROTO files reading others
 };
 
 struct ReadOptions {

@@ -170,8 +170,7 @@ bool parseNumbers(std::string_view text, FieldType type, FieldValue& out,
       if (pixels > static_cast<double>(n - i - 3)) {
         addIssue(issues, Severity::Error, "wrong-count", text.size(),
                  "SFImage " + countText(w) + "x" + countText(h) + " needs " +
-                     ordinalCount(pixels, "pixel") + ", got " +
-                     std::to_string(n - i - 3));
+                     ordinalCount(pixels, "pixel") + ", got " + std::to_string(n - i - 3));
         return false;
       }
       i += 3 + static_cast<std::size_t>(pixels);

@@ -38,7 +38,7 @@ struct XmlScope {
   std::unordered_map<std::string, Forward> forward;  // USE before DEF
   std::unordered_map<std::string, bool> imported;    // IMPORT AS names
   std::unordered_map<std::string, std::shared_ptr<ProtoDecl>> protos;
-  std::vector<Route> routes;  // copies, checked when the scope closes (DEFs may come later)
+  std::vector<Route> routes;     // copies, checked when the scope closes (DEFs may come later)
   bool resolvedForward = false;  // a DEF filled a forward USE: cycles are possible
 };
 
@@ -100,13 +100,13 @@ class XmlReader {
   ReadResult& out_;
   XmlSource source_;
   std::vector<XmlScope> scopes_;
-  std::vector<const Node*> open_;   // nodes being built (a USE of one is a cycle)
+  std::vector<const Node*> open_;  // nodes being built (a USE of one is a cycle)
   struct UseSite {
     const Node* parent;  // the node whose field holds the USE (nullptr at the top)
     const Node* used;
     SourceLoc loc;
   };
-  std::vector<UseSite> uses_;  // where each USE was written, to locate a cycle's cut
+  std::vector<UseSite> uses_;       // where each USE was written, to locate a cycle's cut
   int majorVersion_ = 4;            // X3D 3.x files keep some older field names/types
   bool forwardUseAllowed_ = false;  // X3D 4.1+: USE may come before its DEF (X_ITE, Mantis 1526)
   bool depthReported_ = false;

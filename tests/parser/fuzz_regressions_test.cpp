@@ -1,12 +1,13 @@
 // Every input in fuzz/regressions/fuzz_classic and fuzz_xml is read again by the reader it broke,
 // with the fuzzers' small limits and with the default ones: no crash, no sanitizer report, a
 // finite acyclic scene and located diagnostics.
+#include "tests/support/fuzz_regressions.h"
+
 #include <doctest/doctest.h>
 
 #include <unordered_set>
 
 #include "parser/read.h"
-#include "tests/support/fuzz_regressions.h"
 
 using namespace hanim::parser;
 

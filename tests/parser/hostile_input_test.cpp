@@ -85,9 +85,10 @@ TEST_CASE("an XML external entity is never read") {
   std::ifstream passwd("/etc/passwd");
   std::string first;
   std::getline(passwd, first);
-  const std::string doc = "<?xml version='1.0'?>\n"
-                          "<!DOCTYPE X3D [<!ENTITY x SYSTEM 'file:///etc/passwd'>]>\n" +
-                          kXmlHead + "\n<Group>&x;</Group>\n<WorldInfo title='&x;'/>\n" + kXmlTail;
+  const std::string doc =
+      "<?xml version='1.0'?>\n"
+      "<!DOCTYPE X3D [<!ENTITY x SYSTEM 'file:///etc/passwd'>]>\n" +
+      kXmlHead + "\n<Group>&x;</Group>\n<WorldInfo title='&x;'/>\n" + kXmlTail;
   ReadResult r = xml(doc);
   INFO(diagnosticsText(r));
   const std::string all = allSceneText(r);
@@ -95,15 +96,16 @@ TEST_CASE("an XML external entity is never read") {
   CHECK(all.find("root:") == std::string::npos);
   // The reference in an attribute is an XML error (external entities are not allowed there).
   REQUIRE(r.diagnostics.hasErrors());
-  const Diagnostic& e = *std::find_if(r.diagnostics.all().begin(), r.diagnostics.all().end(),
-                                      [](const Diagnostic& x) { return x.severity == Severity::Error; });
+  const Diagnostic& e =
+      *std::find_if(r.diagnostics.all().begin(), r.diagnostics.all().end(),
+                    [](const Diagnostic& x) { return x.severity == Severity::Error; });
   CHECK(e.loc.line == 5);
 }
 
 TEST_CASE("a million nested Groups stop at the nesting limit, classic") {
   const std::size_t n = 1000 * 1000;
-  const std::string text = "#VRML V2.0 utf8\n" + repeat("Group { children [ ", n) +
-                           repeat("] } ", n);
+  const std::string text =
+      "#VRML V2.0 utf8\n" + repeat("Group { children [ ", n) + repeat("] } ", n);
   ReadResult r;
   CHECK(seconds([&] { r = readClassic(text, "t.wrl", {}); }) < 10.0);
   // The 257th Group (0-based 256) is where the default limit of 256 levels is hit.
@@ -136,8 +138,8 @@ TEST_CASE("a million nested Groups stop at the nesting limit, XML") {
 }
 
 TEST_CASE("a PROTO that instantiates itself is an error") {
-  ReadResult c = readClassic("#VRML V2.0 utf8\nPROTO P [] {\n  Group { children P { } }\n}\nP { }\n",
-                             "t.wrl", {});
+  ReadResult c = readClassic(
+      "#VRML V2.0 utf8\nPROTO P [] {\n  Group { children P { } }\n}\nP { }\n", "t.wrl", {});
   checkAt(c, "proto-recursion", 3, 20);
   // XML: the name is declared only after its body, so inside it P is not a prototype yet.
   ReadResult x = xml(kXmlHead +
@@ -160,19 +162,20 @@ TEST_CASE("USE cycles are refused and the scene stays acyclic") {
       "t.x3dv", {});
   REQUIRE(c2.diagnostics.find("use-cycle") != nullptr);
   CHECK(countNodes(c2) == 2);
-  ReadResult x2 = xml(
-      "<X3D profile='Full' version='4.1'><Scene>\n<Group DEF='a'><Group USE='b'/></Group>\n"
-      "<Group DEF='b'><Group USE='a'/></Group>" +
-      kXmlTail);
+  ReadResult x2 =
+      xml("<X3D profile='Full' version='4.1'><Scene>\n<Group DEF='a'><Group USE='b'/></Group>\n"
+          "<Group DEF='b'><Group USE='a'/></Group>" +
+          kXmlTail);
   checkAt(x2, "use-cycle", 3, 23);
   CHECK(countNodes(x2) == 2);
 }
 
 TEST_CASE("absurd array sizes are refused before allocating") {
   // 100000 x 100000 RGBA pixels would be 40 G numbers; the file has none.
-  ReadResult c = readClassic("#VRML V2.0 utf8\nShape { appearance Appearance { texture\n"
-                             "PixelTexture { image 100000 100000 4 } } }\n",
-                             "t.wrl", {});
+  ReadResult c = readClassic(
+      "#VRML V2.0 utf8\nShape { appearance Appearance { texture\n"
+      "PixelTexture { image 100000 100000 4 } } }\n",
+      "t.wrl", {});
   checkAt(c, "bad-value", 3, 16);
   ReadResult x = xml(kXmlHead + "<Shape><Appearance>\n<PixelTexture image='100000 100000 4'/>" +
                      "</Appearance></Shape>" + kXmlTail);
@@ -191,9 +194,10 @@ TEST_CASE("absurd array sizes are refused before allocating") {
   CHECK(d->loc.line == 9);
   CHECK(b.motion.values.capacity() == 0);
   // No channels: the frames hold nothing, but a billion of them is still refused.
-  BvhReadResult b0 = readBvh("HIERARCHY\nROOT A\n{\n\tOFFSET 0 0 0\n}\nMOTION\n"
-                             "Frames: 999999999\nFrame Time: 0.1\n",
-                             "t.bvh");
+  BvhReadResult b0 = readBvh(
+      "HIERARCHY\nROOT A\n{\n\tOFFSET 0 0 0\n}\nMOTION\n"
+      "Frames: 999999999\nFrame Time: 0.1\n",
+      "t.bvh");
   REQUIRE(b0.diagnostics.find("bvh-too-many-values") != nullptr);
   CHECK(b0.motion.frameCount == 0);
 }
