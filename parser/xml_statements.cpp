@@ -463,7 +463,7 @@ void XmlReader::cutUseCycles(XmlScope& s) {
       visit(n->get());
     } else if (auto* p = std::get_if<std::shared_ptr<ProtoDecl>>(&st)) {
       for (FieldDecl& d : (*p)->interface)
-        for (NodePtr& n : d.value.nodes) visit(n.get());
+        for (NodePtr& v : d.value.nodes) visit(v.get());
     }
   }
 }
