@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "cli/info_clips.h"
 #include "parser/read.h"
 
 namespace hanim::cli {
@@ -60,6 +61,7 @@ int run(const Opts& o) {
     j["routes"] = routes;
     j["imports"] = imports;
     j["exports"] = exports;
+    j["clips"] = clipsInfoJson(sc);
     j["diagnostics"] = diagnosticsJson(r.diagnostics);
     std::cout << j.dump(2) << '\n';
   } else {
@@ -81,6 +83,7 @@ int run(const Opts& o) {
     for (const auto& p : protos) std::cout << "  " << p << '\n';
     std::cout << "ROUTEs: " << routes << '\n';
     if (imports || exports) std::cout << "IMPORTs: " << imports << ", EXPORTs: " << exports << '\n';
+    printClipsInfo(sc, std::cout);
   }
   if (unreadable) return kExitUnreadable;
   return r.diagnostics.hasErrors() ? kExitErrors : kExitOk;
