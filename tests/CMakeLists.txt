@@ -22,6 +22,11 @@ foreach(suite parser hanim anim ik cli viewer)
     target_link_libraries(${suite}_tests PRIVATE nlohmann_json::nlohmann_json)
     add_dependencies(${suite}_tests hanim)
   endif()
+  if(suite STREQUAL "anim")
+    # The X_ITE cross-check reads web/xite/inspect.js's JSON output.
+    find_package(nlohmann_json REQUIRED)
+    target_link_libraries(${suite}_tests PRIVATE nlohmann_json::nlohmann_json)
+  endif()
   target_compile_definitions(${suite}_tests PRIVATE
     HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HANIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
     HANIM_CLI="$<TARGET_FILE:hanim>")
