@@ -10,3 +10,9 @@ if(Coin_FOUND)
   target_compile_definitions(read_scene PRIVATE HANIM_BENCH_HAVE_COIN=1)
 endif()
 target_compile_definitions(read_scene PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# bench/sample_clip: sampling a 146-joint clip (JinLOA4Animated) into a Pose.
+add_executable(sample_clip sample_clip.cpp)
+target_link_libraries(sample_clip PRIVATE hanim::core benchmark::benchmark)
+target_include_directories(sample_clip PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(sample_clip PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
