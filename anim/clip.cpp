@@ -8,19 +8,26 @@ namespace hanim::anim {
 
 std::string_view channelTargetName(ChannelTarget t) {
   switch (t) {
-    case ChannelTarget::Joint: return "joint";
-    case ChannelTarget::Humanoid: return "humanoid";
-    case ChannelTarget::Segment: return "segment";
-    case ChannelTarget::Site: return "site";
+    case ChannelTarget::Joint:
+      return "joint";
+    case ChannelTarget::Humanoid:
+      return "humanoid";
+    case ChannelTarget::Segment:
+      return "segment";
+    case ChannelTarget::Site:
+      return "site";
   }
   return "?";
 }
 
 std::string_view channelFieldName(ChannelField f) {
   switch (f) {
-    case ChannelField::Rotation: return "rotation";
-    case ChannelField::Translation: return "translation";
-    case ChannelField::Scale: return "scale";
+    case ChannelField::Rotation:
+      return "rotation";
+    case ChannelField::Translation:
+      return "translation";
+    case ChannelField::Scale:
+      return "scale";
   }
   return "?";
 }

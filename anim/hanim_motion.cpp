@@ -150,8 +150,8 @@ HAnimMotion readMotion(const parser::Node& node, const std::string& file,
   if (!m.channels.empty() && m.values.size() % m.channels.size() != 0)
     diags.warning("motion-extra-values", file, node.loc,
                   "HAnimMotion values (" + std::to_string(m.values.size()) +
-                      ") are not a whole number of frames of " +
-                      std::to_string(m.channels.size()) + " channels; the rest is ignored");
+                      ") are not a whole number of frames of " + std::to_string(m.channels.size()) +
+                      " channels; the rest is ignored");
   return m;
 }
 
@@ -209,8 +209,8 @@ parser::NodePtr motionToNode(const HAnimMotion& m) {
     channels += (g ? " " : "") + std::to_string(m.groupStart[g + 1] - m.groupStart[g]);
     for (std::uint32_t c = m.groupStart[g]; c < m.groupStart[g + 1]; ++c) {
       std::string_view name = motionChannelName(m.channels[c]);
-      channels += " " + (c < m.channelNames.size() && name.empty() ? m.channelNames[c]
-                                                                 : std::string(name));
+      channels +=
+          " " + (c < m.channelNames.size() && name.empty() ? m.channelNames[c] : std::string(name));
     }
   }
   addString("channels", channels);
@@ -308,9 +308,12 @@ Clip motionToClip(const HAnimMotion& m, const Humanoid& h, parser::Diagnostics& 
       for (std::uint32_t c = m.groupStart[g]; c < m.groupStart[g + 1]; ++c) {
         const double v = m.value(static_cast<std::size_t>(f), c);
         const int k = static_cast<int>(m.channels[c]);
-        if (k < 3) p[k] = v;
-        else if (k < 6) q = q * axisRotation(k - 3, v);  // R_first · R_second · R_third
-        else if (k < 9) s[k - 6] = v;
+        if (k < 3)
+          p[k] = v;
+        else if (k < 6)
+          q = q * axisRotation(k - 3, v);  // R_first · R_second · R_third
+        else if (k < 9)
+          s[k - 6] = v;
       }
       pos.vectors.push_back(p);
       rot.rotations.push_back(q.normalized());

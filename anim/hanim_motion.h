@@ -30,9 +30,15 @@
 namespace hanim::anim {
 
 enum class MotionChannel : std::uint8_t {
-  Xposition, Yposition, Zposition,
-  Xrotation, Yrotation, Zrotation,
-  Xscale, Yscale, Zscale,
+  Xposition,
+  Yposition,
+  Zposition,
+  Xrotation,
+  Yrotation,
+  Zrotation,
+  Xscale,
+  Yscale,
+  Zscale,
   Unknown,  // consumes one value per frame, ignored
 };
 // The channel for a name (any letter case); Unknown when not recognised.
@@ -56,9 +62,7 @@ struct HAnimMotion {
 
   std::size_t groupCount() const { return groupStart.size() - 1; }
   std::size_t channelCount() const { return channels.size(); }
-  std::size_t frameCount() const {
-    return channels.empty() ? 0 : values.size() / channels.size();
-  }
+  std::size_t frameCount() const { return channels.empty() ? 0 : values.size() / channels.size(); }
   double value(std::size_t frame, std::size_t channel) const {
     return values[frame * channels.size() + channel];
   }

@@ -105,7 +105,9 @@ void sampleClipAtFraction(const Humanoid& h, const Clip& clip, double fraction, 
     if (t.target == ChannelTarget::Joint) {
       if (t.index < 0 || t.index >= n) continue;
       switch (t.field) {
-        case ChannelField::Rotation: pose.rotation[t.index] = sampleRotation(t, fraction, c); break;
+        case ChannelField::Rotation:
+          pose.rotation[t.index] = sampleRotation(t, fraction, c);
+          break;
         case ChannelField::Translation:
           if (t.index < static_cast<int>(pose.translation.size()))
             pose.translation[t.index] = sampleVector(t, fraction, c);
@@ -117,11 +119,15 @@ void sampleClipAtFraction(const Humanoid& h, const Clip& clip, double fraction, 
       }
     } else if (t.target == ChannelTarget::Humanoid) {
       switch (t.field) {
-        case ChannelField::Rotation: pose.humanoid.rotation = sampleRotation(t, fraction, c); break;
+        case ChannelField::Rotation:
+          pose.humanoid.rotation = sampleRotation(t, fraction, c);
+          break;
         case ChannelField::Translation:
           pose.humanoid.translation = sampleVector(t, fraction, c);
           break;
-        case ChannelField::Scale: pose.humanoid.scale = sampleVector(t, fraction, c); break;
+        case ChannelField::Scale:
+          pose.humanoid.scale = sampleVector(t, fraction, c);
+          break;
       }
     }
   }

@@ -113,8 +113,7 @@ class EventGraph {
   static const parser::FieldValue* interfaceDefault(const Node* n, const std::string& name) {
     for (const parser::ProtoDecl* d : {bodyDecl(n->proto), n->proto})
       if (d)
-        if (const parser::FieldDecl* fd = d->findField(name); fd && fd->hasValue)
-          return &fd->value;
+        if (const parser::FieldDecl* fd = d->findField(name); fd && fd->hasValue) return &fd->value;
     return nullptr;
   }
 
@@ -126,8 +125,10 @@ class EventGraph {
     bool found = false;
     parser::forEachNode(d->body, [&](const NodePtr& n) {
       if (found) return;
-      if (n->type == "TimeSensor" || isInterpolator(*n)) found = true;
-      else if (n->proto && hasAnimation(bodyDecl(n->proto), depth + 1)) found = true;
+      if (n->type == "TimeSensor" || isInterpolator(*n))
+        found = true;
+      else if (n->proto && hasAnimation(bodyDecl(n->proto), depth + 1))
+        found = true;
     });
     animated_[d] = found;
     return found;
@@ -211,9 +212,8 @@ std::unordered_map<const Node*, Target> humanoidTargets(const Humanoid& h) {
                        label(h.segments[i].name, h.segments[i].def)});
   for (std::size_t i = 0; i < h.sites.size(); ++i)
     if (h.sites[i].origin.node)
-      t.emplace(h.sites[i].origin.node.get(),
-                Target{ChannelTarget::Site, static_cast<int>(i),
-                       label(h.sites[i].name, h.sites[i].def)});
+      t.emplace(h.sites[i].origin.node.get(), Target{ChannelTarget::Site, static_cast<int>(i),
+                                                     label(h.sites[i].name, h.sites[i].def)});
   if (h.origin.node)
     t.emplace(h.origin.node.get(), Target{ChannelTarget::Humanoid, -1, label(h.name, h.def)});
   return t;
@@ -246,8 +246,7 @@ InterpData readInterpolator(const EventGraph& g, const Node* n, int ctx,
   if (nk != nv) {
     diags.warning("interpolator-key-value-count", file, n->loc,
                   label + " has " + std::to_string(nk) + " keys but " + std::to_string(nv) +
-                      " key values; the first " + std::to_string(std::min(nk, nv)) +
-                      " are used");
+                      " key values; the first " + std::to_string(std::min(nk, nv)) + " are used");
     nk = std::min(nk, nv);
   }
   std::vector<std::size_t> order(nk);
@@ -328,10 +327,14 @@ Result<std::vector<Clip>> extractClips(const parser::Scene& scene, const Humanoi
           auto tg = targets.find(e.node);
           if (tg == targets.end()) continue;
           ChannelField field;
-          if (e.field == "rotation") field = ChannelField::Rotation;
-          else if (e.field == "translation") field = ChannelField::Translation;
-          else if (e.field == "scale") field = ChannelField::Scale;
-          else continue;
+          if (e.field == "rotation")
+            field = ChannelField::Rotation;
+          else if (e.field == "translation")
+            field = ChannelField::Translation;
+          else if (e.field == "scale")
+            field = ChannelField::Scale;
+          else
+            continue;
           if (it == interps.end())
             it = interps.emplace(key, readInterpolator(g, key.first, key.second, r.diagnostics))
                      .first;
@@ -368,10 +371,14 @@ Result<std::vector<Clip>> extractClips(const parser::Scene& scene, const Humanoi
 ChannelCounts countChannels(const Clip& clip) {
   ChannelCounts c;
   for (const Track& t : clip.tracks) {
-    if (t.target != ChannelTarget::Joint) ++c.other;
-    else if (t.field == ChannelField::Rotation) ++c.rotations;
-    else if (t.field == ChannelField::Translation) ++c.translations;
-    else ++c.scales;
+    if (t.target != ChannelTarget::Joint)
+      ++c.other;
+    else if (t.field == ChannelField::Rotation)
+      ++c.rotations;
+    else if (t.field == ChannelField::Translation)
+      ++c.translations;
+    else
+      ++c.scales;
   }
   return c;
 }

@@ -99,8 +99,9 @@ int main(int argc, char** argv) {
   benchmark::DoNotOptimize(pose.rotation.data());
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double rate = static_cast<double>(poses * f.clip.tracks.size()) / s;
-  std::printf("{\"bench\": \"sample\", \"rate_per_s\": %.0f, \"joints\": %d, \"tracks\": %zu, "
-              "\"poses_per_s\": %.0f}\n",
-              rate, f.humanoid.jointCount(), f.clip.tracks.size(), poses / s);
+  std::printf(
+      "{\"bench\": \"sample\", \"rate_per_s\": %.0f, \"joints\": %d, \"tracks\": %zu, "
+      "\"poses_per_s\": %.0f}\n",
+      rate, f.humanoid.jointCount(), f.clip.tracks.size(), poses / s);
   return 0;
 }

@@ -81,8 +81,8 @@ int run(const Opts& o) {
       nlohmann::json jj;
       jj["name"] = jt.name;
       jj["standard_name"] = jt.standardName;
-      jj["parent"] = h.parents[j] >= 0 ? nlohmann::json(h.joints[h.parents[j]].name)
-                                       : nlohmann::json(nullptr);
+      jj["parent"] =
+          h.parents[j] >= 0 ? nlohmann::json(h.joints[h.parents[j]].name) : nlohmann::json(nullptr);
       jj["rotation"] = {aa[0], aa[1], aa[2], aa[3]};
       jj["translation"] = vec(pose.translation[j]);
       jj["position"] = vec(p);

@@ -93,8 +93,8 @@ void compare(const std::string& file, const nlohmann::json& xite) {
       }
       ++compared;
     }
-    MESSAGE(file << " t=" << kTimes[i] << ": " << compared << " joints, worst "
-                 << worst << " m (" << worstJoint << ")");
+    MESSAGE(file << " t=" << kTimes[i] << ": " << compared << " joints, worst " << worst << " m ("
+                 << worstJoint << ")");
     CHECK(compared == h.value.jointCount());
     CHECK(worst < kTolerance);
   }
@@ -103,24 +103,23 @@ void compare(const std::string& file, const nlohmann::json& xite) {
 }  // namespace
 
 TEST_SUITE("anim") {
-
-TEST_CASE("Sampled joint centres agree with X_ITE's at three times") {
-  if (!test::haveShared()) {
-    MESSAGE("../shared/models/external is absent: skipped");
-    return;
+  TEST_CASE("Sampled joint centres agree with X_ITE's at three times") {
+    if (!test::haveShared()) {
+      MESSAGE("../shared/models/external is absent: skipped");
+      return;
+    }
+    if (!haveXite()) {
+      MESSAGE("node or web/xite/node_modules is missing (run scripts/setup-web): skipped");
+      return;
+    }
+    const std::vector<std::string> files = {
+        test::external("hanimutilitykit/JoeHAnimKick1a.x3d").string(),
+        test::external("x3dschema/KoreanCharacterMotionAnnexC01Jin.x3d").string(),
+        test::external("x3djsonld/KoreanCharacterMotionAnnexD01Jin.x3d").string(),
+    };
+    const std::vector<nlohmann::json> xite = runXite(files);
+    REQUIRE(xite.size() == files.size());
+    for (std::size_t i = 0; i < files.size(); ++i) compare(files[i], xite[i]);
   }
-  if (!haveXite()) {
-    MESSAGE("node or web/xite/node_modules is missing (run scripts/setup-web): skipped");
-    return;
-  }
-  const std::vector<std::string> files = {
-      test::external("hanimutilitykit/JoeHAnimKick1a.x3d").string(),
-      test::external("x3dschema/KoreanCharacterMotionAnnexC01Jin.x3d").string(),
-      test::external("x3djsonld/KoreanCharacterMotionAnnexD01Jin.x3d").string(),
-  };
-  const std::vector<nlohmann::json> xite = runXite(files);
-  REQUIRE(xite.size() == files.size());
-  for (std::size_t i = 0; i < files.size(); ++i) compare(files[i], xite[i]);
-}
 
 }  // TEST_SUITE
