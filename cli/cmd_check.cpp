@@ -1,0 +1,127 @@
+// hanim check FILE... [--json] [--strict]: H-Anim conformance report per humanoid.
+#include <iostream>
+#include <unordered_set>
+
+#include "cli/commands.h"
+#include "cli/diagnostics_output.h"
+#include "hanim/checks.h"
+#include "hanim/humanoid.h"
+#include "parser/read.h"
+
+namespace hanim::cli {
+namespace {
+
+struct Opts {
+  std::vector<std::string> files;
+  bool json = false;
+  bool strict = false;
+};
+
+const char* severityName(parser::Severity s) {
+  switch (s) {
+    case parser::Severity::Error:
+      return "error";
+    case parser::Severity::Warning:
+      return "warning";
+    case parser::Severity::Note:
+      return "note";
+  }
+  return "error";
+}
+
+// Builder diagnostics the checks report themselves, per joint and with their own severity.
+const std::unordered_set<std::string> kCoveredByChecks = {"duplicate-joint-name",
+                                                          "joints-field-filled"};
+
+int run(const Opts& o) {
+  bool anyUnreadable = false, anyErrors = false;
+  nlohmann::json files = nlohmann::json::array();
+  for (const std::string& file : o.files) {
+    parser::ReadResult read = parser::readScene(file);
+    const bool unreadable = read.scene.body.statements.empty() && read.diagnostics.hasErrors();
+    // Reader and builder problems that make the file wrong (reader warnings are `info`'s job).
+    parser::Diagnostics general;
+    for (const parser::Diagnostic& d : read.diagnostics.all())
+      if (d.severity == parser::Severity::Error) general.add(d.severity, d.code, d.file, d.loc, d.message);
+    Result<std::vector<Humanoid>> built;
+    if (!unreadable) built = buildHumanoids(read.scene);
+    for (const parser::Diagnostic& d : built.diagnostics.all()) {
+      if (kCoveredByChecks.count(d.code)) continue;
+      parser::Severity s = d.severity;
+      if (o.strict && s == parser::Severity::Warning) s = parser::Severity::Error;
+      general.add(s, d.code, d.file, d.loc, d.message);
+    }
+    anyUnreadable |= unreadable;
+    anyErrors |= general.hasErrors();
+    nlohmann::json jf;
+    jf["file"] = file;
+    jf["readable"] = !unreadable;
+    jf["diagnostics"] = diagnosticsJson(general);
+    nlohmann::json humanoids = nlohmann::json::array();
+    if (!o.json)
+      for (const parser::Diagnostic& d : general.all()) std::cout << format(d) << '\n';
+    for (const Humanoid& h : built.value) {
+      HumanoidReport r = checkHumanoid(h, &read.scene);
+      parser::Diagnostics diags = toDiagnostics(r, file, o.strict);
+      anyErrors |= diags.hasErrors();
+      if (o.json) {
+        nlohmann::json jh;
+        jh["name"] = r.name;
+        jh["declared_loa"] = r.declaredLoa;
+        jh["actual_loa"] = r.actualLoa;
+        jh["joints"] = {{"total", r.joints},
+                        {"standard", r.standardJoints},
+                        {"non_standard", r.nonStandardJoints},
+                        {"listed", r.listedJoints}};
+        jh["segments"] = r.segments;
+        jh["sites"] = r.sites;
+        jh["skin_vertices"] = r.skinVertices;
+        nlohmann::json fs = nlohmann::json::array();
+        for (std::size_t i = 0; i < r.findings.size(); ++i) {
+          const Finding& f = r.findings[i];
+          fs.push_back({{"severity", severityName(diags.all()[i].severity)},
+                        {"code", f.code},
+                        {"message", f.message},
+                        {"subject", f.subject},
+                        {"line", f.loc.line},
+                        {"column", f.loc.column}});
+        }
+        jh["findings"] = fs;
+        jh["errors"] = diags.errorCount();
+        jh["warnings"] = diags.warningCount();
+        humanoids.push_back(jh);
+      } else {
+        for (const parser::Diagnostic& d : diags.all())
+          std::cout << format(d) << " [" << d.code << "]\n";
+        std::cout << file << ": humanoid '" << r.name << "': declared LOA " << r.declaredLoa
+                  << ", actual LOA " << r.actualLoa << "; " << r.joints << " joints ("
+                  << r.standardJoints << " standard, " << r.nonStandardJoints
+                  << " non-standard, " << r.listedJoints << " listed), " << r.segments
+                  << " segments, " << r.sites << " sites, " << r.skinVertices
+                  << " skin vertices; " << diags.errorCount() << " errors, "
+                  << diags.warningCount() << " warnings\n";
+      }
+    }
+    jf["humanoids"] = humanoids;
+    files.push_back(jf);
+  }
+  if (o.json) std::cout << nlohmann::json{{"files", files}}.dump(2) << '\n';
+  if (anyUnreadable) return kExitUnreadable;
+  return anyErrors ? kExitErrors : kExitOk;
+}
+
+void addCheckCommand(CLI::App& app, int& exitCode) {
+  auto opts = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand(
+      "check", "H-Anim conformance: LOA, names, parents, limits, skin weights, per humanoid");
+  cmd->add_option("FILE", opts->files, "Input files (.wrl .x3dv .x3d, gzip too)")->required();
+  cmd->add_flag("--json", opts->json, "Machine-readable output");
+  cmd->add_flag("--strict", opts->strict, "Treat warnings as errors");
+  cmd->footer("Exit status: 0 no errors, 1 errors, 2 a file could not be read.");
+  cmd->callback([opts, &exitCode] { exitCode = run(*opts); });
+}
+
+HANIM_REGISTER_COMMAND(20, "check", addCheckCommand);
+
+}  // namespace
+}  // namespace hanim::cli
