@@ -42,7 +42,8 @@ int run(const Opts& o) {
     // Reader and builder problems that make the file wrong (reader warnings are `info`'s job).
     parser::Diagnostics general;
     for (const parser::Diagnostic& d : read.diagnostics.all())
-      if (d.severity == parser::Severity::Error) general.add(d.severity, d.code, d.file, d.loc, d.message);
+      if (d.severity == parser::Severity::Error)
+        general.add(d.severity, d.code, d.file, d.loc, d.message);
     Result<std::vector<Humanoid>> built;
     if (!unreadable) built = buildHumanoids(read.scene);
     for (const parser::Diagnostic& d : built.diagnostics.all()) {
@@ -95,11 +96,10 @@ int run(const Opts& o) {
           std::cout << format(d) << " [" << d.code << "]\n";
         std::cout << file << ": humanoid '" << r.name << "': declared LOA " << r.declaredLoa
                   << ", actual LOA " << r.actualLoa << "; " << r.joints << " joints ("
-                  << r.standardJoints << " standard, " << r.nonStandardJoints
-                  << " non-standard, " << r.listedJoints << " listed), " << r.segments
-                  << " segments, " << r.sites << " sites, " << r.skinVertices
-                  << " skin vertices; " << diags.errorCount() << " errors, "
-                  << diags.warningCount() << " warnings\n";
+                  << r.standardJoints << " standard, " << r.nonStandardJoints << " non-standard, "
+                  << r.listedJoints << " listed), " << r.segments << " segments, " << r.sites
+                  << " sites, " << r.skinVertices << " skin vertices; " << diags.errorCount()
+                  << " errors, " << diags.warningCount() << " warnings\n";
       }
     }
     jf["humanoids"] = humanoids;

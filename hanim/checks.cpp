@@ -61,12 +61,15 @@ bool loaHolds(const Humanoid& h, const StandardMap& m, int n) {
 // The 2019 LOA 1 has vl5 and the metatarsophalangeal joints instead of vl1 and vc4, so 1.1
 // files (DiamondMan, Nancy) are LOA 1 only by this table.
 constexpr std::pair<std::string_view, std::string_view> kLoa1Of11[] = {
-    {"humanoid_root", ""},         {"sacroiliac", "humanoid_root"}, {"l_hip", "sacroiliac"},
-    {"l_knee", "l_hip"},           {"l_talocrural", "l_knee"},      {"r_hip", "sacroiliac"},
-    {"r_knee", "r_hip"},           {"r_talocrural", "r_knee"},      {"vl1", "humanoid_root"},
-    {"l_shoulder", "vl1"},         {"l_elbow", "l_shoulder"},       {"l_radiocarpal", "l_elbow"},
-    {"r_shoulder", "vl1"},         {"r_elbow", "r_shoulder"},       {"r_radiocarpal", "r_elbow"},
-    {"vc4", "vl1"},                {"skullbase", "vc4"}};
+    {"humanoid_root", ""},        {"sacroiliac", "humanoid_root"},
+    {"l_hip", "sacroiliac"},      {"l_knee", "l_hip"},
+    {"l_talocrural", "l_knee"},   {"r_hip", "sacroiliac"},
+    {"r_knee", "r_hip"},          {"r_talocrural", "r_knee"},
+    {"vl1", "humanoid_root"},     {"l_shoulder", "vl1"},
+    {"l_elbow", "l_shoulder"},    {"l_radiocarpal", "l_elbow"},
+    {"r_shoulder", "vl1"},        {"r_elbow", "r_shoulder"},
+    {"r_radiocarpal", "r_elbow"}, {"vc4", "vl1"},
+    {"skullbase", "vc4"}};
 
 bool inLoa1Of11(int s) {
   for (const auto& [c, p] : kLoa1Of11)
@@ -148,8 +151,8 @@ class Checker {
   bool version2() const { return h_.version.starts_with("2."); }
 
   void names() {
-    static const std::unordered_set<std::string> kVersions = {"",    "1.0", "1.1", "2.0",
-                                                              "2.1", "200x"};
+    static const std::unordered_set<std::string> kVersions = {"",    "1.0", "1.1",
+                                                              "2.0", "2.1", "200x"};
     if (!kVersions.count(h_.version))
       add(Severity::Warning, "unknown-version", "unknown H-Anim version '" + h_.version + "'", "",
           h_.origin.loc);
@@ -214,7 +217,8 @@ class Checker {
         case NameMatchKind::CourseNonStandard:
           add(Severity::Note, "course-joint-name",
               "joint name '" + j.name + "' is a course name" +
-                  (nm.found() ? to : " with no standard joint (at " + std::string(nm.related) + ")"),
+                  (nm.found() ? to
+                              : " with no standard joint (at " + std::string(nm.related) + ")"),
               j.name, j.origin.loc);
           break;
       }
@@ -258,8 +262,8 @@ class Checker {
       for (int s : jointsOfLoa(std::min(declared, kMaxLoa)))
         if (!m_.present(s))
           add(Severity::Warning, "missing-joint",
-              "LOA " + std::to_string(declared) + " joint " + std::string(standardJoints()[s].name) +
-                  " is missing",
+              "LOA " + std::to_string(declared) + " joint " +
+                  std::string(standardJoints()[s].name) + " is missing",
               std::string(standardJoints()[s].name), h_.origin.loc);
     } else if (declared < actual) {
       add(Severity::Warning, "loa-below-content",
@@ -412,8 +416,7 @@ HumanoidReport checkHumanoid(const Humanoid& h, const parser::Scene* scene) {
   return r;
 }
 
-parser::Diagnostics toDiagnostics(const HumanoidReport& r, const std::string& file,
-                                  bool strict) {
+parser::Diagnostics toDiagnostics(const HumanoidReport& r, const std::string& file, bool strict) {
   parser::Diagnostics d;
   for (const Finding& f : r.findings) {
     const Severity s = strict && f.severity == Severity::Warning ? Severity::Error : f.severity;

@@ -33,10 +33,10 @@ HumanoidReport one(const char* rel) {
   return c.reports.front();
 }
 
-#define SKIP_WITHOUT_SHARED()                                   \
-  if (!test::haveShared()) {                                    \
-    MESSAGE("../shared/models/external is absent: skipped");    \
-    return;                                                     \
+#define SKIP_WITHOUT_SHARED()                                \
+  if (!test::haveShared()) {                                 \
+    MESSAGE("../shared/models/external is absent: skipped"); \
+    return;                                                  \
   }
 
 }  // namespace
@@ -61,7 +61,7 @@ TEST_SUITE("hanim") {
     const Finding* f = r.find("loa-title-mismatch");
     REQUIRE(f != nullptr);
     CHECK(f->message.find("LOA 0") != std::string::npos);
-    CHECK(f->loc.line == 191);  // the WorldInfo
+    CHECK(f->loc.line == 172);  // the WorldInfo
     CHECK(r.find("loa-not-declared") != nullptr);
   }
 

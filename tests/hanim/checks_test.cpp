@@ -106,8 +106,9 @@ TEST_SUITE("hanim") {
   TEST_CASE("an absent standard joint is skipped when judging parents") {
     // Without sacroiliac the hips hang from the root: missing, but not a wrong parent.
     Loa1 s;
-    HumanoidReport r = checkHumanoid(s.build(
-        humanoidWithLoa(1), {"sacroiliac"}, {{"l_hip", "humanoid_root"}, {"r_hip", "humanoid_root"}}));
+    HumanoidReport r =
+        checkHumanoid(s.build(humanoidWithLoa(1), {"sacroiliac"},
+                              {{"l_hip", "humanoid_root"}, {"r_hip", "humanoid_root"}}));
     CHECK(r.find("wrong-parent") == nullptr);
     CHECK(r.find("missing-joint", "sacroiliac") != nullptr);
   }
@@ -150,55 +151,61 @@ TEST_SUITE("hanim") {
   TEST_CASE("names are checked against the declared version") {
     N a = N("HAnimJoint", 2).str("name", "humanoid_root");
     a.children({N("HAnimJoint", 3).str("name", "l_wrist")});
-    Humanoid v2 = buildHumanoid(test::sceneOf({N("HAnimHumanoid").str("version", "2.0").kids(
-                                    "skeleton", {a})}))
-                      .value;
+    Humanoid v2 =
+        buildHumanoid(
+            test::sceneOf({N("HAnimHumanoid").str("version", "2.0").kids("skeleton", {a})}))
+            .value;
     HumanoidReport r2 = checkHumanoid(v2);
     CHECK(r2.find("legacy-joint-name", "l_wrist") != nullptr);
     CHECK(r2.find("version-2-joint-name") == nullptr);
-    Humanoid v1 = buildHumanoid(test::sceneOf({N("HAnimHumanoid").str("version", "1.1").kids(
-                                    "skeleton", {a})}))
-                      .value;
+    Humanoid v1 =
+        buildHumanoid(
+            test::sceneOf({N("HAnimHumanoid").str("version", "1.1").kids("skeleton", {a})}))
+            .value;
     HumanoidReport r1 = checkHumanoid(v1);
     CHECK(r1.find("version-2-joint-name", "humanoid_root") != nullptr);  // 1.1: HumanoidRoot
     CHECK(r1.find("legacy-joint-name") == nullptr);
-    Humanoid bad = buildHumanoid(test::sceneOf({N("HAnimHumanoid").str("version", "3.7").kids(
-                                     "skeleton", {a})}))
-                       .value;
+    Humanoid bad =
+        buildHumanoid(
+            test::sceneOf({N("HAnimHumanoid").str("version", "3.7").kids("skeleton", {a})}))
+            .value;
     CHECK(checkHumanoid(bad).find("unknown-version") != nullptr);
   }
 
   TEST_CASE("the H-Anim 1.1 LOA 1 set counts as LOA 1") {
-    std::map<std::string, N> j;
-    const char* names[] = {"HumanoidRoot", "sacroiliac", "l_hip",      "l_knee",  "l_ankle",
-                           "r_hip",        "r_knee",     "r_ankle",    "vl1",     "l_shoulder",
-                           "l_elbow",      "l_wrist",    "r_shoulder", "r_elbow", "r_wrist",
-                           "vc4",          "skullbase"};
-    for (const char* n : names) j.emplace(n, N("HAnimJoint").str("name", n));
-    j.at("l_knee").children({j.at("l_ankle")});
-    j.at("l_hip").children({j.at("l_knee")});
-    j.at("r_knee").children({j.at("r_ankle")});
-    j.at("r_hip").children({j.at("r_knee")});
-    j.at("sacroiliac").children({j.at("l_hip"), j.at("r_hip")});
-    j.at("l_elbow").children({j.at("l_wrist")});
-    j.at("l_shoulder").children({j.at("l_elbow")});
-    j.at("r_elbow").children({j.at("r_wrist")});
-    j.at("r_shoulder").children({j.at("r_elbow")});
-    j.at("vc4").children({j.at("skullbase")});
-    j.at("vl1").children({j.at("l_shoulder"), j.at("r_shoulder"), j.at("vc4")});
-    j.at("HumanoidRoot").children({j.at("sacroiliac"), j.at("vl1")});
-    Humanoid h =
-        buildHumanoid(test::sceneOf({N("Humanoid").kids("humanoidBody", {j.at("HumanoidRoot")})}))
-            .value;
+    // vc4 under vl1 as in JointCenters1_1_LOA1; `broken` moves it under the left shoulder.
+    auto make = [](bool broken) {
+      std::map<std::string, N> j;
+      const char* names[] = {"HumanoidRoot", "sacroiliac", "l_hip",      "l_knee",  "l_ankle",
+                             "r_hip",        "r_knee",     "r_ankle",    "vl1",     "l_shoulder",
+                             "l_elbow",      "l_wrist",    "r_shoulder", "r_elbow", "r_wrist",
+                             "vc4",          "skullbase"};
+      for (const char* n : names) j.emplace(n, N("HAnimJoint").str("name", n));
+      j.at("l_knee").children({j.at("l_ankle")});
+      j.at("l_hip").children({j.at("l_knee")});
+      j.at("r_knee").children({j.at("r_ankle")});
+      j.at("r_hip").children({j.at("r_knee")});
+      j.at("sacroiliac").children({j.at("l_hip"), j.at("r_hip")});
+      j.at("l_elbow").children({j.at("l_wrist")});
+      j.at("r_elbow").children({j.at("r_wrist")});
+      j.at("r_shoulder").children({j.at("r_elbow")});
+      j.at("vc4").children({j.at("skullbase")});
+      if (broken) {
+        j.at("l_shoulder").children({j.at("l_elbow"), j.at("vc4")});
+        j.at("vl1").children({j.at("l_shoulder"), j.at("r_shoulder")});
+      } else {
+        j.at("l_shoulder").children({j.at("l_elbow")});
+        j.at("vl1").children({j.at("l_shoulder"), j.at("r_shoulder"), j.at("vc4")});
+      }
+      j.at("HumanoidRoot").children({j.at("sacroiliac"), j.at("vl1")});
+      return buildHumanoid(
+                 test::sceneOf({N("Humanoid").kids("humanoidBody", {j.at("HumanoidRoot")})}))
+          .value;
+    };
+    Humanoid h = make(false);
     REQUIRE(h.jointCount() == 17);
     CHECK(actualLoa(h) == 1);
-    // Moving vc4 under a shoulder breaks it.
-    j.at("vl1").children({j.at("l_shoulder"), j.at("r_shoulder")});
-    j.at("l_shoulder").children({j.at("l_elbow"), j.at("vc4")});
-    Humanoid broken =
-        buildHumanoid(test::sceneOf({N("Humanoid").kids("humanoidBody", {j.at("HumanoidRoot")})}))
-            .value;
-    CHECK(actualLoa(broken) == 0);
+    CHECK(actualLoa(make(true)) == 0);
   }
 
   TEST_CASE("a WorldInfo title claiming another LOA is reported") {
@@ -262,8 +269,7 @@ TEST_SUITE("hanim") {
     N b = N("HAnimJoint", 3).str("name", "sacroiliac");
     a.children({b});
     HumanoidReport partial = checkHumanoid(
-        buildHumanoid(
-            test::sceneOf({N("HAnimHumanoid").kids("skeleton", {a}).kids("joints", {a})}))
+        buildHumanoid(test::sceneOf({N("HAnimHumanoid").kids("skeleton", {a}).kids("joints", {a})}))
             .value);
     REQUIRE(partial.find("joint-not-listed", "sacroiliac") != nullptr);
     CHECK(partial.find("joint-not-listed", "sacroiliac")->loc.line == 3);
