@@ -29,6 +29,7 @@ find_package(LibXml2 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json REQUIRED)  # hanim/pose_file.cpp (header-only, private)
 
 # hanim::core = parser + hanim + ik. Sources are picked up by folder so adding a file needs no
 # edit here; tests/<folder>/*_test.cpp likewise.
@@ -41,7 +42,7 @@ add_library(hanim_core ${HANIM_CORE_SOURCES})
 add_library(hanim::core ALIAS hanim_core)
 target_include_directories(hanim_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
-target_link_libraries(hanim_core PUBLIC Eigen3::Eigen PRIVATE LibXml2::LibXml2 ZLIB::ZLIB $<BUILD_INTERFACE:hanim_warnings>)
+target_link_libraries(hanim_core PUBLIC Eigen3::Eigen PRIVATE LibXml2::LibXml2 ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:hanim_warnings>)
 
 if(HANIM_BUILD_VIEWER)
   add_subdirectory(viewer)
