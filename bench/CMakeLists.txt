@@ -10,3 +10,10 @@ if(Coin_FOUND)
   target_compile_definitions(read_scene PRIVATE HANIM_BENCH_HAVE_COIN=1)
 endif()
 target_compile_definitions(read_scene PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# bench/fk_skin: forward kinematics (joint transforms/s) and skinning (vertex influences/s) of
+# JinComplete on one core.
+add_executable(fk_skin fk_skin.cpp)
+target_link_libraries(fk_skin PRIVATE hanim::core benchmark::benchmark)
+target_include_directories(fk_skin PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(fk_skin PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,6 +5,9 @@
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "hanim/checks.h"
+#include "hanim/humanoid.h"
+#include "hanim/skin.h"
 #include "parser/read.h"
 
 namespace hanim::cli {
@@ -22,6 +25,60 @@ void countProtos(const parser::Body& body, std::vector<std::string>& names, bool
                       (top ? "" : " (nested)"));
       if (!(*p)->external) countProtos((*p)->body, names, false);
     }
+}
+
+// "F T P" style degrees of freedom from the limits: an axis is free unless llimit = ulimit.
+std::string dofs(const Joint& j) {
+  if (j.llimit.size() != 3 || j.ulimit.size() != 3) return "XYZ (unlimited)";
+  std::string d;
+  for (int k = 0; k < 3; ++k)
+    if (j.llimit[k] != j.ulimit[k]) d += "XYZ"[k];
+  return d.empty() ? "none" : d;
+}
+
+nlohmann::json humanoidJson(const Humanoid& h, const HumanoidReport& r) {
+  nlohmann::json joints = nlohmann::json::array();
+  for (int i = 0; i < h.jointCount(); ++i) {
+    const Joint& j = h.joints[i];
+    joints.push_back({{"name", j.name},
+                      {"standard_name", j.standardName},
+                      {"parent", h.parents[i] >= 0 ? h.joints[h.parents[i]].name : ""},
+                      {"dofs", dofs(j)},
+                      {"llimit", j.llimit},
+                      {"ulimit", j.ulimit}});
+  }
+  return {{"name", h.name},
+          {"version", h.version},
+          {"declared_loa", r.declaredLoa},
+          {"actual_loa", r.actualLoa},
+          {"joint_count", h.jointCount()},
+          {"segments", h.segments.size()},
+          {"sites", h.sites.size()},
+          {"skin_vertices", r.skinVertices},
+          {"joints", joints}};
+}
+
+void printHumanoid(const Humanoid& h, const HumanoidReport& r) {
+  std::cout << "humanoid '" << h.name << "'";
+  if (!h.version.empty()) std::cout << " version " << h.version;
+  std::cout << ": LOA declared " << r.declaredLoa << ", actual " << r.actualLoa << "; "
+            << h.jointCount() << " joints, " << h.segments.size() << " segments, "
+            << h.sites.size() << " sites, " << r.skinVertices << " skin vertices\n";
+  for (int i = 0; i < h.jointCount(); ++i) {
+    const Joint& j = h.joints[i];
+    int depth = 0;
+    for (int p = h.parents[i]; p >= 0; p = h.parents[p]) ++depth;
+    std::cout << "  " << std::string(2 * depth, ' ') << (j.name.empty() ? "(unnamed)" : j.name);
+    if (!j.standardName.empty() && j.standardName != j.name) std::cout << " = " << j.standardName;
+    std::cout << "  [DOF " << dofs(j);
+    if (j.llimit.size() == 3 && j.ulimit.size() == 3) {
+      std::cout << "; limits";
+      for (int k = 0; k < 3; ++k)
+        if (j.llimit[k] != j.ulimit[k])
+          std::cout << ' ' << "XYZ"[k] << ' ' << j.llimit[k] << ".." << j.ulimit[k];
+    }
+    std::cout << "]\n";
+  }
 }
 
 int run(const Opts& o) {
@@ -43,6 +100,10 @@ int run(const Opts& o) {
     exports += std::holds_alternative<parser::Export>(s);
   }
   bool unreadable = sc.body.statements.empty() && r.diagnostics.hasErrors();
+  std::vector<Humanoid> humanoids;
+  std::vector<HumanoidReport> reports;
+  if (!unreadable) humanoids = buildHumanoids(sc).value;
+  for (const Humanoid& h : humanoids) reports.push_back(checkHumanoid(h, &sc));
 
   if (o.json) {
     nlohmann::json j;
@@ -60,6 +121,10 @@ int run(const Opts& o) {
     j["routes"] = routes;
     j["imports"] = imports;
     j["exports"] = exports;
+    nlohmann::json hj = nlohmann::json::array();
+    for (std::size_t i = 0; i < humanoids.size(); ++i)
+      hj.push_back(humanoidJson(humanoids[i], reports[i]));
+    j["humanoids"] = hj;
     j["diagnostics"] = diagnosticsJson(r.diagnostics);
     std::cout << j.dump(2) << '\n';
   } else {
@@ -81,6 +146,7 @@ int run(const Opts& o) {
     for (const auto& p : protos) std::cout << "  " << p << '\n';
     std::cout << "ROUTEs: " << routes << '\n';
     if (imports || exports) std::cout << "IMPORTs: " << imports << ", EXPORTs: " << exports << '\n';
+    for (std::size_t i = 0; i < humanoids.size(); ++i) printHumanoid(humanoids[i], reports[i]);
   }
   if (unreadable) return kExitUnreadable;
   return r.diagnostics.hasErrors() ? kExitErrors : kExitOk;
@@ -89,7 +155,7 @@ int run(const Opts& o) {
 void addInfoCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<Opts>();
   CLI::App* cmd =
-      app.add_subcommand("info", "Describe a VRML/X3D file: encoding, nodes, PROTOs, ROUTEs");
+      app.add_subcommand("info", "Describe a VRML/X3D file: encoding, nodes, PROTOs, ROUTEs, humanoids");
   cmd->add_option("FILE", opts->file, "Input file (.wrl .x3dv .x3d, gzip too; - for stdin)")
       ->required();
   cmd->add_flag("--json", opts->json, "Machine-readable output");

@@ -30,7 +30,7 @@ parser::SourceLoc keyLoc(std::string_view text, std::string_view section, std::s
   if (from == std::string_view::npos) from = 0;
   const std::string quoted = nlohmann::json(std::string(key)).dump();
   const std::size_t at = text.find(quoted, from);
-  return at == std::string_view::npos ? parser::SourceLoc{} : locAt(text, at + 1);
+  return at == std::string_view::npos ? parser::SourceLoc{} : locAt(text, at);
 }
 
 bool numbers(const nlohmann::json& v, std::size_t n, double* out) {

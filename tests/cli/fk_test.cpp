@@ -32,10 +32,14 @@ std::string slurp(const fs::path& p) {
 // The `center` attribute of the joint with this name, read from the X3D text by regex (not by
 // our reader).
 std::array<double, 3> centreInFile(const std::string& text, const std::string& name) {
-  std::regex re("name='" + std::regex_replace(name, std::regex("\\."), "\\.") +
-                "' center='([-0-9.e]+) ([-0-9.e]+) ([-0-9.e]+)'");
+  std::regex tag("<HAnimJoint[^>]*name='" + std::regex_replace(name, std::regex("\\."), "\\.") +
+                 "'[^>]*>");
+  std::smatch t;
+  REQUIRE_MESSAGE(std::regex_search(text, t, tag), name);
+  const std::string element = t.str();
+  std::regex re("center='([-0-9.e]+) ([-0-9.e]+) ([-0-9.e]+)'");
   std::smatch m;
-  REQUIRE_MESSAGE(std::regex_search(text, m, re), name);
+  REQUIRE_MESSAGE(std::regex_search(element, m, re), name);
   return {std::stod(m[1]), std::stod(m[2]), std::stod(m[3])};
 }
 
@@ -128,7 +132,7 @@ TEST_CASE("fk: an unknown joint in the pose is an error naming it, bad JSON give
   auto r = runHanim("fk " + shellQuote(path) + " --pose " + shellQuote(bad.path.string()));
   CHECK(r.exitCode == 1);
   CHECK(r.err.find("no_such_joint") != std::string::npos);
-  CHECK(r.err.find(bad.path.string() + ":3:6: error:") != std::string::npos);
+  CHECK(r.err.find(bad.path.string() + ":3:5: error:") != std::string::npos);
   TempFile broken("{\n  \"rotations\": {\n    \"r_elbow\": [1, 0, 0 1]\n  }\n}\n");
   auto r2 = runHanim("fk " + shellQuote(path) + " --pose " + shellQuote(broken.path.string()));
   CHECK(r2.exitCode == 2);
@@ -188,7 +192,8 @@ TEST_CASE("check: exit codes, --strict and --json") {
         std::string::npos);
   auto bj = runHanim("check --json " + shellQuote(boxman));
   bool found = false;
-  for (const auto& f : nlohmann::json::parse(bj.out)["files"][0]["humanoids"][0]["findings"])
+  const nlohmann::json bdoc = nlohmann::json::parse(bj.out);
+  for (const auto& f : bdoc["files"][0]["humanoids"][0]["findings"])
     if (f["code"] == "duplicate-joint-name" && f["subject"] == "l_knee" && f["line"] == 89 &&
         f["column"] == 11 && f["severity"] == "error")
       found = true;

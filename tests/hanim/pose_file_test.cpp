@@ -47,7 +47,7 @@ TEST_SUITE("hanim") {
     const parser::Diagnostic* e = bad.diagnostics.find("pose-format");
     REQUIRE(e != nullptr);
     CHECK(e->loc.line == 2);
-    CHECK(e->loc.column == 17);
+    CHECK(e->loc.column == 16);
     auto syntax = parsePoseFile("{\n  \"rotations\": {\n    \"a\": [1,]\n}", "p.json");
     const parser::Diagnostic* s = syntax.diagnostics.find("pose-json");
     REQUIRE(s != nullptr);
