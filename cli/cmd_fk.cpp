@@ -37,7 +37,8 @@ int run(const Opts& o) {
   Result<std::vector<Humanoid>> built = buildHumanoids(read.scene);
   parser::Diagnostics diags;
   for (const auto& d : read.diagnostics.all())
-    if (d.severity == parser::Severity::Error) diags.add(d.severity, d.code, d.file, d.loc, d.message);
+    if (d.severity == parser::Severity::Error)
+      diags.add(d.severity, d.code, d.file, d.loc, d.message);
   Result<PoseFile> pose;
   if (!o.pose.empty()) {
     pose = readPoseFile(o.pose);
@@ -78,8 +79,8 @@ int run(const Opts& o) {
       std::cout << std::string(2 * depth, ' ') << j.name;
       if (!j.standardName.empty() && j.standardName != j.name)
         std::cout << " (" << j.standardName << ")";
-      std::cout << " parent=" << (parent.empty() ? "-" : parent) << " position "
-                << centres[i].x() << ' ' << centres[i].y() << ' ' << centres[i].z() << '\n';
+      std::cout << " parent=" << (parent.empty() ? "-" : parent) << " position " << centres[i].x()
+                << ' ' << centres[i].y() << ' ' << centres[i].z() << '\n';
       for (int r = 0; r < 4; ++r) {
         std::cout << std::string(2 * depth + 4, ' ');
         for (int c = 0; c < 4; ++c) std::cout << (c ? " " : "") << mats[i].matrix()(r, c);

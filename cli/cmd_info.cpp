@@ -62,8 +62,8 @@ void printHumanoid(const Humanoid& h, const HumanoidReport& r) {
   std::cout << "humanoid '" << h.name << "'";
   if (!h.version.empty()) std::cout << " version " << h.version;
   std::cout << ": LOA declared " << r.declaredLoa << ", actual " << r.actualLoa << "; "
-            << h.jointCount() << " joints, " << h.segments.size() << " segments, "
-            << h.sites.size() << " sites, " << r.skinVertices << " skin vertices\n";
+            << h.jointCount() << " joints, " << h.segments.size() << " segments, " << h.sites.size()
+            << " sites, " << r.skinVertices << " skin vertices\n";
   for (int i = 0; i < h.jointCount(); ++i) {
     const Joint& j = h.joints[i];
     int depth = 0;
@@ -154,8 +154,8 @@ int run(const Opts& o) {
 
 void addInfoCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<Opts>();
-  CLI::App* cmd =
-      app.add_subcommand("info", "Describe a VRML/X3D file: encoding, nodes, PROTOs, ROUTEs, humanoids");
+  CLI::App* cmd = app.add_subcommand(
+      "info", "Describe a VRML/X3D file: encoding, nodes, PROTOs, ROUTEs, humanoids");
   cmd->add_option("FILE", opts->file, "Input file (.wrl .x3dv .x3d, gzip too; - for stdin)")
       ->required();
   cmd->add_flag("--json", opts->json, "Machine-readable output");

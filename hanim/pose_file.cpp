@@ -77,13 +77,14 @@ Result<PoseFile> parsePoseFile(std::string_view text, const std::string& name) {
       const parser::SourceLoc loc = keyLoc(text, section, e.key());
       double v[4];
       if (!numbers(e.value(), rot ? 4 : 3, v)) {
-        r.diagnostics.error("pose-format", name, loc,
-                            "joint '" + e.key() + "': expected " +
-                                (rot ? "[x, y, z, angle]" : "[x, y, z]"));
+        r.diagnostics.error(
+            "pose-format", name, loc,
+            "joint '" + e.key() + "': expected " + (rot ? "[x, y, z, angle]" : "[x, y, z]"));
         continue;
       }
       if (rot)
-        r.value.rotations.push_back({e.key(), quaternionFromAxisAngle(v[0], v[1], v[2], v[3]), loc});
+        r.value.rotations.push_back(
+            {e.key(), quaternionFromAxisAngle(v[0], v[1], v[2], v[3]), loc});
       else
         r.value.translations.push_back({e.key(), Vec3(v[0], v[1], v[2]), loc});
     }

@@ -113,7 +113,8 @@ TEST_CASE("fk: standard and 1.1 names designate the same joint") {
   const std::string path = model("course_skeleton.x3d");
   TempFile a(R"({"rotations": {"r_elbow": [1, 0, 0, 0.5]}})");
   TempFile b(R"({"rotations": {"COUDE_D.": [1, 0, 0, 0.5]}})");
-  TempFile c(R"({"rotations": {"r_wrist": [0, 0, 1, 0.5]}, "translations": {"HumanoidRoot": [0, 1, 0]}})");
+  TempFile c(
+      R"({"rotations": {"r_wrist": [0, 0, 1, 0.5]}, "translations": {"HumanoidRoot": [0, 1, 0]}})");
   auto ra = runHanim("fk " + shellQuote(path) + " --json --pose " + shellQuote(a.path.string()));
   auto rb = runHanim("fk " + shellQuote(path) + " --json --pose " + shellQuote(b.path.string()));
   auto rc = runHanim("fk " + shellQuote(path) + " --json --pose " + shellQuote(c.path.string()));
@@ -198,4 +199,29 @@ TEST_CASE("check: exit codes, --strict and --json") {
         f["column"] == 11 && f["severity"] == "error")
       found = true;
   CHECK(found);
+}
+
+TEST_CASE("info: shows each humanoid's joint tree, LOA and counts, in text and JSON") {
+  auto t = runHanim("info " + shellQuote(model("course_skeleton.x3d")));
+  REQUIRE(t.exitCode == 0);
+  CHECK(t.out.find("humanoid '") != std::string::npos);
+  CHECK(t.out.find("LOA declared 1, actual 0") != std::string::npos);  // no sacroiliac
+  // COUDE_D. maps to r_elbow, hangs below EPAULE_D. (deeper indentation), flexes and twists.
+  const auto shoulder = t.out.find("EPAULE_D. = r_shoulder");
+  const auto elbow = t.out.find("COUDE_D. = r_elbow  [DOF XY");
+  REQUIRE(shoulder != std::string::npos);
+  REQUIRE(elbow != std::string::npos);
+  auto indent = [&](std::size_t at) { return at - t.out.rfind('\n', at) - 1; };
+  CHECK(indent(elbow) == indent(shoulder) + 2);
+  auto j = runHanim("info --json " + shellQuote(model("skinned_humanoid.x3d")));
+  REQUIRE(j.exitCode == 0);
+  auto doc = nlohmann::json::parse(j.out);
+  REQUIRE(doc["humanoids"].size() == 1);
+  const auto& h = doc["humanoids"][0];
+  CHECK(h["joint_count"] == 18);
+  CHECK(h["declared_loa"] == 1);
+  CHECK(h["actual_loa"] == 1);
+  CHECK(h["skin_vertices"].get<int>() > 0);
+  CHECK(h["joints"][0]["parent"] == "");
+  CHECK(doc.contains("node_counts"));  // what was there before stays
 }

@@ -11,7 +11,8 @@ namespace {
 Humanoid arm() {
   N wrist = N("HAnimJoint").str("name", "POIGNET_D.").vec("center", 0, 0.9, 0);
   N twist = N("HAnimJoint").str("name", "CUISSE_G.");
-  N elbow = N("HAnimJoint").str("name", "r_elbow").vec("center", 0, 1.2, 0).children({wrist, twist});
+  N elbow =
+      N("HAnimJoint").str("name", "r_elbow").vec("center", 0, 1.2, 0).children({wrist, twist});
   return buildHumanoid(test::sceneOf({N("HAnimHumanoid").kids("skeleton", {elbow})})).value;
 }
 }  // namespace
