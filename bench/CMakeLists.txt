@@ -16,3 +16,9 @@ add_executable(sample_clip sample_clip.cpp)
 target_link_libraries(sample_clip PRIVATE hanim::core benchmark::benchmark)
 target_include_directories(sample_clip PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sample_clip PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# bench/fk_skin: forward kinematics (joint transforms/s) and skinning (vertex influences/s) of
+# JinComplete on one core.
+add_executable(fk_skin fk_skin.cpp)
+target_link_libraries(fk_skin PRIVATE hanim::core benchmark::benchmark)
+target_include_directories(fk_skin PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(fk_skin PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
