@@ -31,6 +31,7 @@ void MedianCollector::ReportRuns(const std::vector<Run>& runs) {
 }
 
 void MedianCollector::printJsonLines(const std::string& keyName) const {
+  std::printf("\033[0m\n");  // the console reporter leaves a colour escape behind
   for (const auto& [key, ms] : medians_)
     std::printf("{\"file\": \"%s\", \"%s\": \"%s\", \"median_ms\": %.4f}\n", key.first.c_str(),
                 keyName.c_str(), key.second.c_str(), ms);

@@ -72,15 +72,21 @@ int main(int argc, char** argv) {
           }
         }));
     if (in.xml) {
-      configure(
-          benchmark::RegisterBenchmark(("libxml2/" + name).c_str(), [data](benchmark::State& st) {
-            for (auto _ : st) {
-              xmlDocPtr doc = xmlReadMemory(data->data(), static_cast<int>(data->size()), "in.x3d",
-                                            nullptr, XML_PARSE_NONET | XML_PARSE_BIG_LINES);
-              benchmark::DoNotOptimize(doc);
-              xmlFreeDoc(doc);
-            }
-          }));
+      // The peer: xmlReadMemory alone with its default options (a tree, then freed); and, on
+      // the console only, the same with the options our reader passes (COMPACT makes libxml2
+      // itself faster) as "libxml2-ourflags", for comparison.
+      for (int flags : {0, XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_COMPACT}) {
+        std::string reader = flags == 0 ? "libxml2/" : "libxml2-ourflags/";
+        configure(benchmark::RegisterBenchmark(
+            (reader + name).c_str(), [data, flags](benchmark::State& st) {
+              for (auto _ : st) {
+                xmlDocPtr doc = xmlReadMemory(data->data(), static_cast<int>(data->size()),
+                                              "in.x3d", nullptr, flags);
+                benchmark::DoNotOptimize(doc);
+                xmlFreeDoc(doc);
+              }
+            }));
+      }
     }
 #ifdef HANIM_BENCH_HAVE_COIN
     if (in.coin) {

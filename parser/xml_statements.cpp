@@ -45,7 +45,7 @@ bool XmlReader::readStatement(const xmlNode* el, int depth) {
       if (!findAttr(el, a))
         error("missing-attribute", r.loc, std::string("ROUTE has no '") + a + "' attribute");
     skipSubtree(el);
-    scope.routes.push_back(r);
+    scope.routes.push_back(scope.body->statements.size());
     scope.body->statements.emplace_back(std::move(r));
     return true;
   }
@@ -522,7 +522,8 @@ void XmlReader::closeScope() {
             std::string("ROUTE ") + side + " field '" + field + "' is not a field of " + n.type +
                 " '" + node + "'");
   };
-  for (const Route& r : s.routes) {
+  for (std::size_t i : s.routes) {
+    const Route& r = std::get<Route>(s.body->statements[i]);
     checkEnd(r.fromNode, r.fromField, r.loc, "from");
     checkEnd(r.toNode, r.toField, r.loc, "to");
   }

@@ -38,7 +38,9 @@ struct XmlScope {
   std::unordered_map<std::string, Forward> forward;  // USE before DEF
   std::unordered_map<std::string, bool> imported;    // IMPORT AS names
   std::unordered_map<std::string, std::shared_ptr<ProtoDecl>> protos;
-  std::vector<Route> routes;     // copies, checked when the scope closes (DEFs may come later)
+  // Positions of the ROUTEs in body->statements, checked when the scope closes (DEFs may come
+  // later); indices, not copies: a large animated file has thousands.
+  std::vector<std::size_t> routes;
   bool resolvedForward = false;  // a DEF filled a forward USE: cycles are possible
 };
 
