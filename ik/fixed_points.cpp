@@ -42,7 +42,8 @@ SeatResult seatHumanoid(const Humanoid& h, Pose& pose, const SeatOptions& option
   const auto lHand = firstOf(h, {"l_radiocarpal"}), rHand = firstOf(h, {"r_radiocarpal"});
   if (root < 0 || !lAnkle || !rAnkle || !lKnee || !rKnee || !lHand || !rHand) return result;
 
-  const IkModel model = makeIkModel(h, {.joints = {}, .rootRotation = true, .rootTranslation = true});
+  const IkModel model =
+      makeIkModel(h, {.joints = {}, .rootRotation = true, .rootTranslation = true});
   std::vector<Task> tasks;
   for (const auto& e : {lAnkle, rAnkle, lFoot, rFoot})
     if (e) tasks.push_back(fixedPointTask(h, pose, *e, 1));

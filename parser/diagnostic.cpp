@@ -9,9 +9,15 @@ std::string format(const Diagnostic& d) {
     out += ':' + std::to_string(d.loc.column > 0 ? d.loc.column : 1);
   }
   switch (d.severity) {
-    case Severity::Error: out += ": error: "; break;
-    case Severity::Warning: out += ": warning: "; break;
-    case Severity::Note: out += ": note: "; break;
+    case Severity::Error:
+      out += ": error: ";
+      break;
+    case Severity::Warning:
+      out += ": warning: ";
+      break;
+    case Severity::Note:
+      out += ": note: ";
+      break;
   }
   out += d.message;
   return out;

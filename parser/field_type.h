@@ -8,11 +8,48 @@
 namespace hanim::parser {
 
 enum class FieldType : std::uint8_t {
-  SFBool, MFBool, SFInt32, MFInt32, SFFloat, MFFloat, SFDouble, MFDouble, SFTime, MFTime,
-  SFString, MFString, SFVec2f, MFVec2f, SFVec2d, MFVec2d, SFVec3f, MFVec3f, SFVec3d, MFVec3d,
-  SFVec4f, MFVec4f, SFVec4d, MFVec4d, SFRotation, MFRotation, SFColor, MFColor, SFColorRGBA,
-  MFColorRGBA, SFImage, MFImage, SFMatrix3f, MFMatrix3f, SFMatrix3d, MFMatrix3d, SFMatrix4f,
-  MFMatrix4f, SFMatrix4d, MFMatrix4d, SFNode, MFNode,
+  SFBool,
+  MFBool,
+  SFInt32,
+  MFInt32,
+  SFFloat,
+  MFFloat,
+  SFDouble,
+  MFDouble,
+  SFTime,
+  MFTime,
+  SFString,
+  MFString,
+  SFVec2f,
+  MFVec2f,
+  SFVec2d,
+  MFVec2d,
+  SFVec3f,
+  MFVec3f,
+  SFVec3d,
+  MFVec3d,
+  SFVec4f,
+  MFVec4f,
+  SFVec4d,
+  MFVec4d,
+  SFRotation,
+  MFRotation,
+  SFColor,
+  MFColor,
+  SFColorRGBA,
+  MFColorRGBA,
+  SFImage,
+  MFImage,
+  SFMatrix3f,
+  MFMatrix3f,
+  SFMatrix3d,
+  MFMatrix3d,
+  SFMatrix4f,
+  MFMatrix4f,
+  SFMatrix4d,
+  MFMatrix4d,
+  SFNode,
+  MFNode,
   Unknown,  // field of an unknown node: the value is kept as source text
 };
 
@@ -21,10 +58,10 @@ enum class AccessType : std::uint8_t { InitializeOnly, InputOnly, OutputOnly, In
 std::string_view fieldTypeName(FieldType t);  // "SFVec3f"
 std::optional<FieldType> fieldTypeFromName(std::string_view name);
 
-bool isMultiple(FieldType t);   // MF*
+bool isMultiple(FieldType t);     // MF*
 FieldType singleOf(FieldType t);  // MFVec3f -> SFVec3f (SF types map to themselves)
-bool isNodeType(FieldType t);   // SFNode or MFNode
-bool isStringType(FieldType t);  // SFString or MFString
+bool isNodeType(FieldType t);     // SFNode or MFNode
+bool isStringType(FieldType t);   // SFString or MFString
 bool isNumericType(FieldType t);  // everything stored in FieldValue::numbers
 // Numbers per element: SFVec3f 3, SFRotation 4, SFMatrix4d 16, SFBool 1; 0 for SFImage
 // (variable), strings and nodes.

@@ -4,9 +4,12 @@ namespace hanim::parser {
 
 std::string_view encodingName(Encoding e) {
   switch (e) {
-    case Encoding::Vrml97: return "VRML97";
-    case Encoding::Classic: return "X3D classic";
-    case Encoding::Xml: return "X3D XML";
+    case Encoding::Vrml97:
+      return "VRML97";
+    case Encoding::Classic:
+      return "X3D classic";
+    case Encoding::Xml:
+      return "X3D XML";
   }
   return "?";
 }
@@ -19,8 +22,11 @@ std::size_t FieldValue::size() const {
   if (c > 0) return numbers.size() / static_cast<std::size_t>(c);
   // MFImage: count images by walking width*height headers.
   std::size_t count = 0;
-  for (std::size_t i = 0; i + 2 < numbers.size() + 0; ++count)
-    i += 3 + static_cast<std::size_t>(numbers[i] * numbers[i + 1]);
+  for (std::size_t i = 0; i + 2 < numbers.size(); ++count) {
+    double pixels = numbers[i] * numbers[i + 1];
+    if (!(pixels >= 0) || pixels > static_cast<double>(numbers.size())) return count + 1;
+    i += 3 + static_cast<std::size_t>(pixels);
+  }
   return count;
 }
 

@@ -249,8 +249,7 @@ class Comparer {
       return fail(path, what + "type " + std::string(fieldTypeName(a.type)) + " vs " +
                             std::string(fieldTypeName(b.type)));
     if (a.type == FieldType::Unknown) {
-      if (!sameRaw(a.raw, b.raw))
-        return fail(path, what + summary(a) + " vs " + summary(b));
+      if (!sameRaw(a.raw, b.raw)) return fail(path, what + summary(a) + " vs " + summary(b));
       return true;
     }
     if (a.numbers.size() != b.numbers.size() || a.strings != b.strings ||

@@ -153,7 +153,8 @@ void XmlReader::readFieldAttribute(const xmlAttr* a, Node& node, SourceLoc elLoc
   const FieldInfo* fi = nullptr;
   if (node.info && !a->ns) {
     // X3D 3.x spellings that 4.0 renamed (the node table holds 4.x names).
-    std::string_view renamed = detail::currentFieldName(node.info->name, an, {false, majorVersion_});
+    std::string_view renamed =
+        detail::currentFieldName(node.info->name, an, {false, majorVersion_});
     fi = node.info->findField(renamed.empty() ? an : renamed);
     if (fi && !renamed.empty()) an = fi->name;
   }

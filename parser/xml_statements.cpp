@@ -519,8 +519,8 @@ void XmlReader::closeScope() {
     // HAnimSegment set_translation) and the scene itself is complete.
     if (!known)
       warning("route-unknown-field", loc,
-            std::string("ROUTE ") + side + " field '" + field + "' is not a field of " + n.type +
-                " '" + node + "'");
+              std::string("ROUTE ") + side + " field '" + field + "' is not a field of " + n.type +
+                  " '" + node + "'");
   };
   for (std::size_t i : s.routes) {
     const Route& r = std::get<Route>(s.body->statements[i]);

@@ -57,7 +57,8 @@ TEST_CASE("the course skeleton's DOFs are the course's F, T, P letters") {
   CHECK(f.kind == DofKind::Euler);
   // The root is not in by default; with the options it brings 3 translations + 3 rotations.
   CHECK(set.slotOfJoint[0] == -1);
-  const DofSet withRoot = buildDofSet(*h, {.joints = {}, .rootRotation = true, .rootTranslation = true});
+  const DofSet withRoot =
+      buildDofSet(*h, {.joints = {}, .rootRotation = true, .rootTranslation = true});
   CHECK(withRoot.size() == set.size() + 6);
   CHECK(withRoot.dofs[0].kind == DofKind::Translation);
   CHECK(withRoot.dofs[3].kind == DofKind::Ball);  // HumanoidRoot has no limits

@@ -82,9 +82,8 @@ std::string copyName(const fs::path& original, Encoding e) {
 // expected to come back from VRML97; the warning is required instead.
 bool hasImportExport(const Diagnostics& d) {
   for (const auto& x : d.all())
-    if (x.code == "vrml97-cannot-express" &&
-        (x.message.find("IMPORT ") != std::string::npos ||
-         x.message.find("EXPORT ") != std::string::npos))
+    if (x.code == "vrml97-cannot-express" && (x.message.find("IMPORT ") != std::string::npos ||
+                                              x.message.find("EXPORT ") != std::string::npos))
       return true;
   return false;
 }

@@ -76,9 +76,9 @@ void checkFile(const fs::path& path) {
     // VRML97 has no EXPORT/IMPORT: written and warned, rejected when read (see conformance).
     bool importExport = false;
     for (const Diagnostic& d : wd.all())
-      importExport |= d.code == "vrml97-cannot-express" &&
-                      (d.message.find("IMPORT ") != std::string::npos ||
-                       d.message.find("EXPORT ") != std::string::npos);
+      importExport |=
+          d.code == "vrml97-cannot-express" && (d.message.find("IMPORT ") != std::string::npos ||
+                                                d.message.find("EXPORT ") != std::string::npos);
     if (e == Encoding::Vrml97 && importExport) continue;
     ReadResult back = readSceneFromMemory(text, copyName(path, e));
     if (const char* code = knownError(path)) {
