@@ -1,12 +1,16 @@
 // hanim render FILE -o OUT.png: a picture of the humanoid, headless (no display needed).
 // Built only with the viewer (HANIM_HAVE_VIEWER).
 #ifdef HANIM_HAVE_VIEWER
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
+#include "anim/sample.h"
+#include "anim/scene_animation.h"
 #include "cli/commands.h"
 #include "cli/viewer_input.h"
 #include "viewer/coin_humanoid.h"
+#include "viewer/contact_sheet.h"
 #include "viewer/humanoid_render.h"
 #include "viewer/png_file.h"
 
@@ -34,34 +38,66 @@ int run(const Opts& o) {
               << o.camera << "'\n";
     return kExitUnreadable;
   }
-  // Clips (anim/clip.h, anim/scene_animation.h) are not on main yet.
-  if (o.time >= 0 || !o.clip.empty() || o.frames > 0) {
-    std::cerr << "hanim render: error: --time, --clip and --frames are not yet supported "
-                 "(they need the animation clips); render a --pose instead\n";
+  if (o.frames < 0 || o.frames > 400) {
+    std::cerr << "hanim render: error: --frames must be between 1 and 400\n";
     return kExitUnreadable;
   }
   ViewerInput input;
   if (const int code = loadViewerInput("render", o.file, o.pose, input); code >= 0) return code;
 
+  // The clips to play: the one named, or every enabled clip in file order (as hanim sample).
+  const bool animate = o.time >= 0 || !o.clip.empty() || o.frames > 0;
+  std::vector<anim::Clip> clips;
+  if (animate) {
+    Result<std::vector<anim::Clip>> all = anim::extractClips(input.scene, input.humanoid);
+    for (const auto& d : all.diagnostics.all()) std::cerr << parser::format(d) << '\n';
+    for (anim::Clip& c : all.value) {
+      if (!o.clip.empty() && c.name != o.clip) continue;
+      if (!o.clip.empty()) c.timing.enabled = true;  // a named clip plays even if disabled
+      clips.push_back(std::move(c));
+    }
+    if (!o.clip.empty() && clips.empty()) {
+      std::cerr << o.file << ": error: no clip named '" << o.clip << "' (see hanim info)\n";
+      return kExitUnreadable;
+    }
+  }
+  double duration = 0;
+  for (const anim::Clip& c : clips) duration = std::max(duration, c.duration());
+
   viewer::CoinHumanoid coin(input.humanoid, input.scene);
   for (const std::string& w : coin.warnings()) std::cerr << o.file << ": warning: " << w << '\n';
-  coin.update(input.pose);
   viewer::HumanoidRenderOptions options;
   options.width = width;
   options.height = height;
   options.camera = *camera;
   if (o.skeleton) options.skeleton = true;
-  const viewer::RenderResult render = viewer::renderHumanoid(coin, options);
-  if (!render.ok()) {
-    std::cerr << "hanim render: error: " << render.error << '\n';
-    return kExitErrors;
+  // One picture at --time (or the authored pose), or --frames pictures evenly spaced over the
+  // longest clip, first and last frame included, laid out as a contact sheet.
+  const int count = o.frames > 0 ? o.frames : 1;
+  std::vector<viewer::Image> images;
+  for (int i = 0; i < count; ++i) {
+    Pose pose = input.pose;
+    double t = o.time >= 0 ? o.time : 0;
+    if (o.frames > 1) t = duration * i / (count - 1);
+    if (animate)
+      for (const anim::Clip& c : clips) anim::sampleClip(input.humanoid, c, t, pose);
+    coin.update(pose);
+    viewer::RenderResult render = viewer::renderHumanoid(coin, options);
+    if (!render.ok()) {
+      std::cerr << "hanim render: error: " << render.error << '\n';
+      return kExitErrors;
+    }
+    images.push_back(std::move(render.image));
   }
-  if (const std::string error = viewer::writePng(render.image, o.out); !error.empty()) {
+  const viewer::Image picture = count == 1 ? images[0] : viewer::contactSheet(images);
+  if (const std::string error = viewer::writePng(picture, o.out); !error.empty()) {
     std::cerr << "hanim render: error: " << error << '\n';
     return kExitErrors;
   }
-  std::cout << "wrote " << o.out << " (" << width << "x" << height << ", " << o.camera
-            << " camera)\n";
+  std::cout << "wrote " << o.out << " (" << picture.width << "x" << picture.height << ", "
+            << o.camera << " camera";
+  if (count > 1) std::cout << ", " << count << " frames over " << duration << " s";
+  std::cout << ")\n";
   return input.hadErrors ? kExitErrors : kExitOk;
 }
 
@@ -80,9 +116,13 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
                   "first Viewpoint); default front");
   cmd->add_flag("--skeleton", opts->skeleton,
                 "Draw the skeleton (joint spheres, bones, sites) over the geometry");
-  cmd->add_option("--time", opts->time, "Time in seconds into the clip (not yet supported)");
-  cmd->add_option("--clip", opts->clip, "Clip name (not yet supported)");
-  cmd->add_option("--frames", opts->frames, "N frames in a contact sheet (not yet supported)");
+  cmd->add_option("--time", opts->time,
+                  "Seconds since the clips' start (TimeSensor rules); default: the authored pose");
+  cmd->add_option("--clip", opts->clip,
+                  "Only this clip (a TimeSensor DEF or HAnimMotion name; see hanim info); "
+                  "default: every enabled clip");
+  cmd->add_option("--frames", opts->frames,
+                  "N pictures evenly spaced over the clip, in one contact sheet");
   cmd->callback([opts, &exitCode] { exitCode = run(*opts); });
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/support/paths.h"
 #include "tests/support/run_command.h"
 #include "viewer/image_stats.h"
 #include "viewer/png_file.h"
@@ -63,16 +64,16 @@ TEST_CASE("hanim render --pose bends the elbow: the picture widens on the figure
   CHECK(std::abs(b.xmin - a.xmin) <= 2);
 }
 
-TEST_CASE("hanim render refuses bad options and unsupported animation options with exit 2") {
+TEST_CASE("hanim render refuses bad options and unknown clips with exit 2") {
   if (!haveCli()) return;
   const std::string out = outPath("cli_refused.png");
   CHECK(test::runHanim("render models/loa1_humanoid.x3d -o " + out + " --size 12").exitCode == 2);
   CHECK(test::runHanim("render models/loa1_humanoid.x3d -o " + out + " --camera back").exitCode ==
         2);
   const test::CommandResult t =
-      test::runHanim("render models/loa1_humanoid.x3d -o " + out + " --time 1.5");
+      test::runHanim("render models/loa1_humanoid.x3d -o " + out + " --clip nope");
   CHECK(t.exitCode == 2);
-  CHECK(t.err.find("not yet supported") != std::string::npos);
+  CHECK(t.err.find("no clip named 'nope'") != std::string::npos);
   CHECK(test::runHanim("render models/loa1_humanoid.x3d -o " + out + " --pose /nonexistent.json")
             .exitCode == 2);
   CHECK(test::runHanim("render /nonexistent.x3d -o " + out).exitCode == 2);
@@ -85,6 +86,31 @@ TEST_CASE("hanim view without a display says so instead of aborting") {
   const test::CommandResult r = test::runHanim("view models/loa1_humanoid.x3d");
   CHECK(r.exitCode == 1);
   CHECK(r.err.find("display") != std::string::npos);
+}
+
+TEST_CASE("hanim render --time poses the file's animation, --frames lays a clip out as a sheet") {
+  if (!haveCli()) return;
+  const std::filesystem::path kick = hanim::test::external("hanimutilitykit/JoeHAnimKick1a.x3d");
+  if (!std::filesystem::exists(kick)) return;
+  // The kick clip (Ex_Time) moves the legs: the skeleton overlay moves with it.
+  const std::string a = outPath("cli_kick_a.png"), b = outPath("cli_kick_b.png");
+  const std::string base =
+      "render " + test::shellQuote(kick.string()) + " --skeleton --camera side --size 200x300 -o ";
+  const test::CommandResult ra = test::runHanim(base + a + " --time 0.1");
+  const test::CommandResult rb = test::runHanim(base + b + " --time 1.0");
+  REQUIRE_MESSAGE(ra.exitCode == 0, ra.err);
+  REQUIRE_MESSAGE(rb.exitCode == 0, rb.err);
+  const Image ia = readPng(a), ib = readPng(b);
+  REQUIRE(ia.width == 200);
+  REQUIRE(ib.height == 300);
+  CHECK(ia.pixels != ib.pixels);
+  // Four frames: a 2 x 2 sheet of 200 x 300 cells.
+  const std::string sheet = outPath("cli_kick_sheet.png");
+  const test::CommandResult rs = test::runHanim(base + sheet + " --frames 4 --clip Ex_Time");
+  REQUIRE_MESSAGE(rs.exitCode == 0, rs.err);
+  const Image is = readPng(sheet);
+  CHECK(is.width == 400);
+  CHECK(is.height == 600);
 }
 
 }  // namespace hanim::viewer
