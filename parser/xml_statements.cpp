@@ -157,19 +157,7 @@ void XmlReader::readProtoDeclare(const xmlNode* el, SourceLoc loc, int depth) {
     std::string_view cn = xmlName(c);
     SourceLoc cl = locate(c);
     if (cn == "ProtoInterface") {
-      for (const xmlNode* f = c->children; f; f = f->next) {
-        if (f->type != XML_ELEMENT_NODE) continue;
-        SourceLoc fl = locate(f);
-        if (xmlName(f) != "field") {
-          error("unexpected-element", fl,
-                "<" + std::string(xmlName(f)) + "> in <ProtoInterface>; expected <field>");
-          skipSubtree(f);
-          continue;
-        }
-        FieldDecl d;
-        readFieldDecl(f, fl, d, false, depth + 2);
-        p->interface.push_back(std::move(d));
-      }
+      readInterfaceFields(c, "ProtoInterface", *p, depth + 2);
     } else if (cn == "ProtoBody") {
       scopes_.emplace_back();
       scopes_.back().body = &p->body;
@@ -184,6 +172,25 @@ void XmlReader::readProtoDeclare(const xmlNode* el, SourceLoc loc, int depth) {
   }
   scopes_.back().protos[p->name] = p;  // a later declaration of the name wins (X_ITE)
   scopes_.back().body->statements.emplace_back(std::move(p));
+}
+
+// The <field> children of a ProtoInterface or ExternProtoDeclare, into the PROTO's interface
+// (an EXTERNPROTO's fields carry no values).
+void XmlReader::readInterfaceFields(const xmlNode* parent, const char* where, ProtoDecl& p,
+                                    int depth) {
+  for (const xmlNode* f = parent->children; f; f = f->next) {
+    if (f->type != XML_ELEMENT_NODE) continue;
+    SourceLoc fl = locate(f);
+    if (xmlName(f) != "field") {
+      error("unexpected-element", fl,
+            "<" + std::string(xmlName(f)) + "> in <" + where + ">; expected <field>");
+      skipSubtree(f);
+      continue;
+    }
+    FieldDecl d;
+    readFieldDecl(f, fl, d, p.external, depth);
+    p.interface.push_back(std::move(d));
+  }
 }
 
 void XmlReader::readExternProtoDeclare(const xmlNode* el, SourceLoc loc, int depth) {
@@ -201,19 +208,7 @@ void XmlReader::readExternProtoDeclare(const xmlNode* el, SourceLoc loc, int dep
                "ExternProtoDeclare 'url'");
     p->urls = std::move(v.strings);
   }
-  for (const xmlNode* c = el->children; c; c = c->next) {
-    if (c->type != XML_ELEMENT_NODE) continue;
-    SourceLoc fl = locate(c);
-    if (xmlName(c) != "field") {
-      error("unexpected-element", fl,
-            "<" + std::string(xmlName(c)) + "> in <ExternProtoDeclare>; expected <field>");
-      skipSubtree(c);
-      continue;
-    }
-    FieldDecl d;
-    readFieldDecl(c, fl, d, true, depth + 1);
-    p->interface.push_back(std::move(d));
-  }
+  readInterfaceFields(el, "ExternProtoDeclare", *p, depth + 1);
   scopes_.back().protos[p->name] = p;
   scopes_.back().body->statements.emplace_back(std::move(p));
 }

@@ -81,6 +81,7 @@ class XmlReader {
   bool readStatement(const xmlNode* el, int depth);  // ROUTE/IMPORT/EXPORT/Proto*; false if not
   void readProtoDeclare(const xmlNode* el, SourceLoc loc, int depth);
   void readExternProtoDeclare(const xmlNode* el, SourceLoc loc, int depth);
+  void readInterfaceFields(const xmlNode* parent, const char* where, ProtoDecl& p, int depth);
   void readFieldDecl(const xmlNode* el, SourceLoc loc, FieldDecl& decl, bool external, int depth);
   NodePtr readProtoInstance(const xmlNode* el, SourceLoc loc, int depth);
   void readFieldValue(const xmlNode* el, SourceLoc loc, Node& node, int depth);
