@@ -9,6 +9,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# A compiler cache when the machine has one (developer machines; CI builds once and gains nothing).
+find_program(HANIM_CCACHE ccache)
+if(HANIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${HANIM_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${HANIM_CCACHE})
+endif()
+
 option(HANIM_BUILD_VIEWER "Build the Coin3D/SoQt viewer" ON)
 option(HANIM_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 option(HANIM_BUILD_TESTS "Build the doctest suites" ON)

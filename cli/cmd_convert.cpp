@@ -1,9 +1,9 @@
 // hanim convert IN OUT: rewrite a scene in another encoding.
-#include <filesystem>
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "cli/output_file.h"
 #include "parser/read.h"
 #include "parser/write.h"
 
@@ -11,30 +11,14 @@ namespace hanim::cli {
 namespace {
 
 struct Opts {
-  std::string in, out, to;
-  bool force = false;
+  std::string in, to;
+  OutputPath out;
 };
 
 int run(const Opts& o) {
-  std::optional<parser::Encoding> enc;
-  if (!o.to.empty()) {
-    enc = parser::encodingFromExtension("x." + o.to);
-    if (!enc) {
-      std::cerr << "hanim convert: error: --to must be x3d, x3dv or wrl, not '" << o.to << "'\n";
-      return kExitUnreadable;
-    }
-  } else {
-    enc = parser::encodingFromExtension(o.out);
-    if (!enc) {
-      std::cerr << "hanim convert: error: cannot tell the output encoding from '" << o.out
-                << "': use a .x3d, .x3dv or .wrl name, or --to\n";
-      return kExitUnreadable;
-    }
-  }
-  if (o.out != "-" && !o.force && std::filesystem::exists(o.out)) {
-    std::cerr << o.out << ": error: output file exists; use --force to overwrite it\n";
-    return kExitErrors;
-  }
+  std::optional<parser::Encoding> enc = outputEncoding(o.out.path, o.to, "convert", std::cerr);
+  if (!enc) return kExitUnreadable;
+  if (!checkOutput(o.out, {o.in}, std::cerr)) return kExitErrors;
   parser::ReadResult r = parser::readScene(o.in);
   printDiagnostics(r.diagnostics);
   if (!r.ok()) {
@@ -42,7 +26,7 @@ int run(const Opts& o) {
     return r.scene.body.statements.empty() ? kExitUnreadable : kExitErrors;
   }
   parser::Diagnostics wd;
-  bool ok = parser::writeSceneFile(r.scene, o.out, *enc, wd);
+  bool ok = parser::writeSceneFile(r.scene, o.out.path, *enc, wd);
   printDiagnostics(wd);
   return ok ? kExitOk : kExitErrors;
 }
@@ -52,10 +36,10 @@ void addConvertCommand(CLI::App& app, int& exitCode) {
   CLI::App* cmd = app.add_subcommand(
       "convert", "Rewrite a scene as X3D XML, X3D classic or VRML97 (by OUT's extension)");
   cmd->add_option("IN", opts->in, "Input file (- for stdin)")->required();
-  cmd->add_option("OUT", opts->out, "Output file (.x3d .x3dv .wrl; - for stdout with --to)")
+  cmd->add_option("OUT", opts->out.path, "Output file (.x3d .x3dv .wrl; - for stdout with --to)")
       ->required();
   cmd->add_option("--to", opts->to, "Output encoding: x3d, x3dv or wrl");
-  cmd->add_flag("-f,--force", opts->force, "Overwrite an existing output file");
+  addForceFlag(cmd, opts->out);
   cmd->callback([opts, &exitCode] { exitCode = run(*opts); });
 }
 
