@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "cli/output_file.h"
 #include "hanim/humanoid.h"
 #include "ik/fixed_points.h"
 #include "ik/solve.h"
@@ -18,7 +19,8 @@ namespace hanim::cli {
 namespace {
 
 struct Opts {
-  std::string file, effector, target, method = "prioritized", chain, out;
+  std::string file, effector, target, method = "prioritized", chain;
+  OutputPath out;
   std::vector<std::string> fix;
   bool root = false, json = false;
   int restarts = 10, maxIterations = 0;
@@ -79,11 +81,13 @@ int run(const Opts& o) {
   const std::optional<ik::Method> method = ik::parseMethod(o.method);
   if (!method) return fail("unknown --method '" + o.method + "'");
   std::optional<parser::Encoding> outEncoding;
-  const bool poseOut = o.out.size() >= 5 && o.out.compare(o.out.size() - 5, 5, ".json") == 0;
-  if (!o.out.empty() && !poseOut) {
-    outEncoding = parser::encodingFromExtension(o.out);
+  const std::string& outPath = o.out.path;
+  const bool poseOut = outPath.size() >= 5 && outPath.compare(outPath.size() - 5, 5, ".json") == 0;
+  if (!outPath.empty() && !poseOut) {
+    outEncoding = parser::encodingFromExtension(outPath);
     if (!outEncoding) return fail("-o must name a .json pose or a .x3d/.x3dv/.wrl scene");
   }
+  if (!checkOutput(o.out, {o.file}, std::cerr)) return kExitErrors;
 
   parser::ReadResult r = parser::readScene(o.file);
   printDiagnostics(r.diagnostics);
@@ -134,9 +138,8 @@ int run(const Opts& o) {
   if (res.status == ik::IkStatus::InvalidInput) return fail(res.message);
 
   if (poseOut) {
-    std::string error;
-    if (!parser::writeFileAtomically(o.out, poseJson(h, start, pose).dump(2) + "\n", error))
-      return fail(error);
+    if (!writeOutput(outPath, poseJson(h, start, pose).dump(2) + "\n", std::cerr))
+      return kExitErrors;
   } else if (outEncoding) {
     for (int j = 0; j < h.jointCount(); ++j) {
       const parser::NodePtr& node = h.joints[j].origin.node;
@@ -151,7 +154,7 @@ int run(const Opts& o) {
       }
     }
     parser::Diagnostics wd;
-    const bool ok = parser::writeSceneFile(r.scene, o.out, *outEncoding, wd);
+    const bool ok = parser::writeSceneFile(r.scene, outPath, *outEncoding, wd);
     printDiagnostics(wd);
     if (!ok) return kExitErrors;
   }
@@ -204,7 +207,7 @@ void addReachCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--root", opts->root, "Let the root translate and rotate too");
   cmd->add_option("--restarts", opts->restarts, "Random restarts when not reached (default 10)");
   cmd->add_option("--max-iterations", opts->maxIterations, "Iteration cap (default per method)");
-  cmd->add_option("-o,--output", opts->out, "Write POSE.json (hanim fk --pose) or a scene");
+  addOutputOptions(cmd, opts->out, "Write POSE.json (hanim fk --pose) or a scene", false);
   cmd->add_flag("--json", opts->json, "Machine-readable report");
   cmd->callback([opts, &exitCode] { exitCode = run(*opts); });
 }

@@ -8,6 +8,7 @@
 #include "anim/sample.h"
 #include "anim/scene_animation.h"
 #include "cli/commands.h"
+#include "cli/output_file.h"
 #include "cli/viewer_input.h"
 #include "viewer/coin_humanoid.h"
 #include "viewer/contact_sheet.h"
@@ -18,7 +19,8 @@ namespace hanim::cli {
 namespace {
 
 struct Opts {
-  std::string file, out, pose, size = "480x640", camera = "front", clip;
+  std::string file, pose, size = "480x640", camera = "front", clip;
+  OutputPath out;
   double time = -1;
   int frames = 0;
   bool skeleton = false;
@@ -42,6 +44,7 @@ int run(const Opts& o) {
     std::cerr << "hanim render: error: --frames must be between 1 and 400\n";
     return kExitUnreadable;
   }
+  if (!checkOutput(o.out, {o.file, o.pose}, std::cerr)) return kExitErrors;
   ViewerInput input;
   if (const int code = loadViewerInput("render", o.file, o.pose, input); code >= 0) return code;
 
@@ -90,11 +93,11 @@ int run(const Opts& o) {
     images.push_back(std::move(render.image));
   }
   const viewer::Image picture = count == 1 ? images[0] : viewer::contactSheet(images);
-  if (const std::string error = viewer::writePng(picture, o.out); !error.empty()) {
+  if (const std::string error = viewer::writePng(picture, o.out.path); !error.empty()) {
     std::cerr << "hanim render: error: " << error << '\n';
     return kExitErrors;
   }
-  std::cout << "wrote " << o.out << " (" << picture.width << "x" << picture.height << ", "
+  std::cout << "wrote " << o.out.path << " (" << picture.width << "x" << picture.height << ", "
             << o.camera << " camera";
   if (count > 1) std::cout << ", " << count << " frames over " << duration << " s";
   std::cout << ")\n";
@@ -106,7 +109,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   CLI::App* cmd =
       app.add_subcommand("render", "Draw the humanoid into a PNG, headless (no display needed)");
   cmd->add_option("FILE", opts->file, "Input file (.wrl .x3dv .x3d, gzip too)")->required();
-  cmd->add_option("-o,--output", opts->out, "Output PNG")->required();
+  addOutputOptions(cmd, opts->out, "Output PNG");
   cmd->add_option("--pose", opts->pose,
                   "POSE.json: {\"rotations\": {\"JOINT\": [x, y, z, angle]}, "
                   "\"translations\": {\"JOINT\": [x, y, z]}}");

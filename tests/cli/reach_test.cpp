@@ -47,6 +47,7 @@ TEST_CASE("hanim reach puts the course skeleton's wrist on the target and says s
   const std::string file = modelPath("course_skeleton.wrl");
   const std::string pose =
       (std::filesystem::temp_directory_path() / "hanim_reach_pose.json").string();
+  std::filesystem::remove(pose);
   auto r = runHanim("reach " + shellQuote(file) +
                     " --effector POIGNET_G. --target 0.35,1.2,0.3 --json -o " + shellQuote(pose));
   INFO(r.err);
@@ -67,6 +68,7 @@ TEST_CASE("hanim reach puts the course skeleton's wrist on the target and says s
 TEST_CASE("hanim reach writes the solved scene, keeps --fix points, and reports failures") {
   const std::string file = modelPath("loa2_humanoid.x3d");
   const std::string out = (std::filesystem::temp_directory_path() / "hanim_reach.x3d").string();
+  std::filesystem::remove(out);
   const Humanoid h = humanoidOf(file);
   const ik::Effector rWrist = *ik::findEffector(h, "r_wrist");
   const Vec3 r0 = ik::effectorPosition(h, restPose(h), rWrist);

@@ -8,6 +8,8 @@
 #include <unordered_set>
 
 #include "parser/read.h"
+#include "parser/scene_compare.h"
+#include "parser/write.h"
 
 using namespace hanim::parser;
 
@@ -56,4 +58,32 @@ TEST_CASE("every classic fuzz regression input is read without a crash") {
 
 TEST_CASE("every XML fuzz regression input is read without a crash") {
   readAll("fuzz_xml", readXml, false);
+}
+
+// fuzz/fuzz_roundtrip.cpp's promise, again on what it once broke: a scene read without errors
+// comes back equal from every encoding the writer did not warn about.
+TEST_CASE("every round-trip fuzz regression input round-trips") {
+  const auto files = hanim::test::fuzzRegressions("fuzz_roundtrip");
+  MESSAGE(files.size() << " inputs in fuzz/regressions/fuzz_roundtrip");
+  for (const auto& f : files) {
+    CAPTURE(f.string());
+    const std::string text = hanim::test::fuzzInput(f);
+    const bool xml = !text.empty() && text[0] == '<';
+    const ReadOptions o = fuzzerOptions();
+    ReadResult first = xml ? readXml(text, "fuzz.x3d", o) : readClassic(text, "fuzz.x3dv", o);
+    checkResult(first, text.size(), !xml);
+    if (first.diagnostics.hasErrors()) continue;
+    for (Encoding e : {Encoding::Xml, Encoding::Classic, Encoding::Vrml97}) {
+      CAPTURE(encodingName(e));
+      Diagnostics wd;
+      const std::string written = writeScene(first.scene, e, wd);
+      CHECK_FALSE(wd.hasErrors());
+      if (wd.warningCount() > 0) continue;
+      ReadResult back = e == Encoding::Xml ? readXml(written, "copy.x3d", o)
+                                           : readClassic(written, "copy.x3dv", o);
+      CHECK_MESSAGE(!back.diagnostics.hasErrors(), written);
+      std::string why;
+      CHECK_MESSAGE(scenesEqual(first.scene, back.scene, &why), why);
+    }
+  }
 }

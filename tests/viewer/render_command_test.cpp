@@ -24,6 +24,7 @@ bool haveCli() {
 std::string outPath(const std::string& name) {
   const auto dir = std::filesystem::path(HANIM_BINARY_DIR) / "test_output" / "viewer";
   std::filesystem::create_directories(dir);
+  std::filesystem::remove(dir / name);  // hanim render keeps an existing file without --force
   return (dir / name).string();
 }
 

@@ -1,0 +1,57 @@
+// libFuzzer target: read → write → read. Whatever either reader accepts without errors must
+// come back equal from each encoding it is written in (the writers' promise: nothing is lost),
+// unless the writer itself warned that the encoding cannot express part of it.
+#include <cstdint>
+#include <string>
+
+#include "fuzz/fuzz_check.h"
+#include "parser/read.h"
+#include "parser/scene_compare.h"
+#include "parser/write.h"
+
+namespace {
+
+hanim::parser::ReadOptions fuzzOptions() {
+  hanim::parser::ReadOptions options;
+  options.limits.maxNestingDepth = 200;
+  options.limits.maxTokens = 1000 * 1000;
+  options.limits.maxProtoDepth = 16;
+  options.resolveExternProtos = false;  // the fuzzer must not read files
+  return options;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace hanim::parser;
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  static const ReadOptions options = fuzzOptions();
+  // The first byte picks the reader, as the corpus is sorted: '<' XML, anything else classic.
+  const bool xml = size > 0 && data[0] == '<';
+  const std::string name = xml ? "fuzz.x3d" : "fuzz.x3dv";
+  ReadResult first = xml ? readXml(text, name, options) : readClassic(text, name, options);
+  if (first.diagnostics.hasErrors()) return 0;
+  for (Encoding e : {Encoding::Xml, Encoding::Classic, Encoding::Vrml97}) {
+    Diagnostics wd;
+    const std::string written = writeScene(first.scene, e, wd);
+    HANIM_FUZZ_CHECK(!wd.hasErrors());
+    if (wd.warningCount() > 0) continue;  // the encoding cannot express something: reported
+    const std::string copy = e == Encoding::Xml       ? "copy.x3d"
+                             : e == Encoding::Classic ? "copy.x3dv"
+                                                      : "copy.wrl";
+    ReadResult back =
+        e == Encoding::Xml ? readXml(written, copy, options) : readClassic(written, copy, options);
+    if (back.diagnostics.hasErrors()) {
+      std::fprintf(stderr, "written as %s:\n%s\n", copy.c_str(), written.c_str());
+      for (const Diagnostic& d : back.diagnostics.all())
+        if (d.severity == Severity::Error) fail("re-reading what was written gave errors", &d);
+    }
+    std::string why;
+    if (!scenesEqual(first.scene, back.scene, &why)) {
+      std::fprintf(stderr, "written as %s:\n%s\ndiffers: %s\n", copy.c_str(), written.c_str(),
+                   why.c_str());
+      fail("the scene read back differs");
+    }
+  }
+  return 0;
+}
