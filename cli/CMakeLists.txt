@@ -9,3 +9,5 @@ if(TARGET hanim_viewer)
   target_compile_definitions(hanim PRIVATE HANIM_HAVE_VIEWER=1)
 endif()
 install(TARGETS hanim RUNTIME DESTINATION bin)
+# hanim export --html finds X_ITE's files in the source tree (web/browser, web/xite) by default.
+target_compile_definitions(hanim PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

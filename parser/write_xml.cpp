@@ -249,13 +249,15 @@ class XmlWriter {
 
   // containerField is written only where the reader could not infer it: when the containing
   // field differs from the child type's default ("children" for PROTO instances), and for
-  // unknown types whenever the field is not "children" or the source spelled one out.
+  // unknown types whenever the field is not "children" or the source spelled one out. A
+  // built-in node also keeps one spelled out for the field it is in (HAnimMotion's 'motions',
+  // which viewers with an older default need).
   void containerField(const Node& n, bool proto, const std::string* field) {
     if (!field) return;
     const NodeTypeInfo* info = proto ? nullptr : typeInfo(n);
     bool needed;
     if (info)
-      needed = *field != info->containerField;
+      needed = *field != info->containerField || n.containerField == *field;
     else if (proto)
       needed = *field != "children";
     else

@@ -1,0 +1,112 @@
+// hanim export IN -o OUT.x3d [--html] [--force] [--json]: X3D 4.0 for the web viewers
+// (hanim/x3d4_export.h), and with --html a page beside it that plays it in X_ITE.
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/diagnostics_output.h"
+#include "cli/output_file.h"
+#include "cli/web_page.h"
+#include "hanim/x3d4_export.h"
+#include "parser/read.h"
+#include "parser/write.h"
+
+namespace hanim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Opts {
+  std::string in, xiteDir;
+  OutputPath out;
+  bool html = false, json = false;
+};
+
+nlohmann::json reportJson(const X3d4ExportReport& r) {
+  nlohmann::json components = nlohmann::json::array();
+  for (const parser::Component& c : r.components)
+    components.push_back({{"name", c.name}, {"level", c.level}});
+  return {{"profile", r.profile},
+          {"components", components},
+          {"humanoids", r.humanoids},
+          {"listEntriesAdded", r.listEntriesAdded},
+          {"listEntriesDropped", r.listEntriesDropped},
+          {"defsAdded", r.defsAdded},
+          {"defsRenamed", r.defsRenamed},
+          {"sitesMoved", r.sitesMoved},
+          {"motionsMoved", r.motionsMoved},
+          {"defaultsRemoved", r.defaultsRemoved},
+          {"unknownNodeTypes", r.unknownNodeTypes}};
+}
+
+int run(const Opts& o) {
+  std::optional<parser::Encoding> enc = outputEncoding(o.out.path, "", "export", std::cerr);
+  if (!enc) return kExitUnreadable;
+  if (*enc == parser::Encoding::Vrml97) {
+    std::cerr << o.out.path
+              << ": error: export writes X3D 4.0 (.x3d or .x3dv); VRML97 has no HAnim nodes\n";
+    return kExitUnreadable;
+  }
+  if (o.html && o.out.path == "-") {
+    std::cerr << "export: error: --html needs an output file, not standard output\n";
+    return kExitUnreadable;
+  }
+  OutputPath page{fs::path(o.out.path).replace_extension(".html").string(), o.out.force};
+  if (!checkOutput(o.out, {o.in}, std::cerr)) return kExitErrors;
+  if (o.html && !checkOutput(page, {o.in}, std::cerr)) return kExitErrors;
+  std::optional<fs::path> dist;
+  if (o.html && !(dist = findXiteDist(o.xiteDir, std::cerr))) return kExitUnreadable;
+
+  parser::ReadResult r = parser::readScene(o.in);
+  parser::Diagnostics diags = r.diagnostics;
+  if (!r.ok()) {
+    printDiagnostics(diags);
+    std::cerr << o.in << ": error: not exported (" << r.diagnostics.errorCount() << " errors)\n";
+    return r.scene.body.statements.empty() ? kExitUnreadable : kExitErrors;
+  }
+  X3d4ExportReport report = prepareForX3d4(r.scene, diags);
+  bool ok = report.ok && parser::writeSceneFile(r.scene, o.out.path, *enc, diags);
+  if (ok && o.html) {
+    parser::Diagnostics ignored;  // the same warnings were given by the write above
+    std::string xml = parser::writeScene(r.scene, parser::Encoding::Xml, ignored);
+    fs::path dir = fs::path(page.path).parent_path();
+    ok = copyXiteFiles(*dist, dir / kXiteFolder, std::cerr) &&
+         writeOutput(page.path, webPageHtml(xml, fs::path(o.in).filename().string()), std::cerr);
+  }
+  if (o.json) {
+    nlohmann::json j = reportJson(report);
+    j["input"] = o.in;
+    j["output"] = o.out.path;
+    j["html"] = o.html ? nlohmann::json(page.path) : nlohmann::json(nullptr);
+    j["ok"] = ok;
+    j["diagnostics"] = diagnosticsJson(diags);
+    (o.out.path == "-" ? std::cerr : std::cout) << j.dump(2) << "\n";
+  } else {
+    printDiagnostics(diags);
+  }
+  if (!report.ok) std::cerr << o.in << ": error: not exported\n";
+  return ok ? kExitOk : kExitErrors;
+}
+
+void addExportCommand(CLI::App& app, int& exitCode) {
+  auto opts = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand(
+      "export",
+      "Write X3D 4.0 for web viewers (X_ITE, X3DOM): HAnim lists filled, profile and "
+      "components from the nodes used, defaults left out; --html adds a page that plays it");
+  cmd->add_option("IN", opts->in, "Input file (.x3d .x3dv .wrl, gzip too)")->required();
+  addOutputOptions(cmd, opts->out, "Output file (.x3d, or .x3dv for the classic encoding)");
+  cmd->add_flag("--html", opts->html,
+                "Also write OUT.html beside OUT, playing it in X_ITE (X_ITE's files are copied "
+                "into x_ite/ beside the page; works from file:// and from a web server)");
+  cmd->add_option("--x_ite", opts->xiteDir,
+                  "X_ITE's dist folder (default: $HANIM_X_ITE_DIR, else the copy scripts/setup "
+                  "installed)");
+  cmd->add_flag("--json", opts->json, "Print what was changed, as JSON");
+  cmd->callback([opts, &exitCode] { exitCode = run(*opts); });
+}
+
+HANIM_REGISTER_COMMAND(25, "export", addExportCommand);
+
+}  // namespace
+}  // namespace hanim::cli

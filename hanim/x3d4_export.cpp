@@ -1,0 +1,496 @@
+// prepareForX3d4: the scene rewrites that make our X3D 4.0 exports load cleanly in X_ITE and
+// X3DOM and validate against the X3D 4.0 schema (see x3d4_export.h for the list).
+#include "hanim/x3d4_export.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "hanim/humanoid.h"
+#include "parser/node_table.h"
+#include "parser/value_text.h"
+
+namespace hanim {
+namespace x3d4_export_detail {
+
+using parser::Body;
+using parser::Field;
+using parser::FieldType;
+using parser::FieldValue;
+using parser::Node;
+using parser::NodePtr;
+using parser::NodeTypeInfo;
+using parser::Scene;
+using parser::Statement;
+
+const NodeTypeInfo* builtIn(const Node& n) {
+  if (n.info) return n.info;
+  if (n.proto || n.unknownType || n.type.empty()) return nullptr;
+  return parser::findNodeType(n.type);
+}
+
+bool isNative(const Node& n, std::string_view type) {
+  const NodeTypeInfo* info = builtIn(n);
+  return info && info->name == type;
+}
+
+// The node-valued fields of a node: its own fields and user fields (Script, shaders).
+template <typename Fn>
+void forEachNodeList(Node& n, Fn&& fn) {
+  for (Field& f : n.fields)
+    if (parser::isNodeType(f.value.type)) fn(f.name, f.value.nodes);
+  for (parser::FieldDecl& f : n.userFields)
+    if (parser::isNodeType(f.type)) fn(f.name, f.value.nodes);
+}
+
+Field& ensureNodeField(Node& n, const std::string& name, FieldType type) {
+  if (Field* f = n.field(name)) return *f;
+  Field f;
+  f.name = name;
+  f.value.type = type;
+  n.fields.push_back(std::move(f));
+  return n.fields.back();
+}
+
+// ---------------------------------------------------------------------------------------------
+// DEF names
+
+bool ncNameStart(unsigned char c) { return std::isalpha(c) || c == '_' || c >= 0x80; }
+bool ncNameChar(unsigned char c) {
+  return ncNameStart(c) || std::isdigit(c) || c == '-' || c == '.';
+}
+
+// The name as an XML NCName (what the X3D schema's xs:ID asks of DEF).
+std::string asNcName(std::string_view s) {
+  std::string out;
+  for (char ch : s) out += ncNameChar(static_cast<unsigned char>(ch)) ? ch : '_';
+  if (out.empty() || !ncNameStart(static_cast<unsigned char>(out[0]))) out.insert(0, "_");
+  return out;
+}
+
+struct DefRegistry {
+  std::unordered_set<std::string> reserved;  // every name the file spells
+  std::unordered_set<std::string> taken;     // names given out so far
+
+  // `base`, else `base_2`, `base_3`, …: the first that is neither given out nor another node's
+  // name in the file (`own`, the node's name as written, may be kept).
+  std::string unique(const std::string& base, const std::string& own = {}) {
+    for (int i = 1;; ++i) {
+      std::string name = i == 1 ? base : base + "_" + std::to_string(i);
+      if (taken.count(name) || (reserved.count(name) && name != own)) continue;
+      taken.insert(name);
+      return name;
+    }
+  }
+};
+
+class DefRenamer {
+ public:
+  DefRenamer(Scene& scene, parser::Diagnostics& d, X3d4ExportReport& r)
+      : scene_(scene), diags_(d), report_(r) {}
+
+  void run() {
+    // Every name the file spells is reserved first, so a generated `_2` never takes a name that
+    // a later node owns.
+    parser::forEachNode(scene_.body, [&](const NodePtr& n) {
+      if (!n->def.empty()) registry.reserved.insert(n->def);
+    });
+    for (Statement& s : scene_.body.statements) {
+      if (NodePtr* n = std::get_if<NodePtr>(&s)) {
+        node(*n);
+      } else if (parser::Route* r = std::get_if<parser::Route>(&s)) {
+        r->fromNode = current(r->fromNode);
+        r->toNode = current(r->toNode);
+      } else if (parser::Export* e = std::get_if<parser::Export>(&s)) {
+        e->localDef = current(e->localDef);
+      } else if (parser::Import* im = std::get_if<parser::Import>(&s)) {
+        registry.taken.insert(im->as.empty() ? im->exportedName : im->as);
+      }
+    }
+  }
+
+  DefRegistry registry;
+
+ private:
+  Scene& scene_;
+  parser::Diagnostics& diags_;
+  X3d4ExportReport& report_;
+  std::unordered_map<std::string, std::string> current_;
+  std::unordered_set<const Node*> seen_;
+
+  std::string current(const std::string& name) const {
+    auto it = current_.find(name);
+    return it == current_.end() ? name : it->second;
+  }
+
+  void node(const NodePtr& n) {
+    if (!n || !seen_.insert(n.get()).second) return;
+    if (!n->def.empty() && !n->type.empty()) {  // (an IMPORTed reference keeps its name)
+      std::string base = asNcName(n->def);
+      std::string name = registry.unique(base, n->def);
+      if (name != n->def) {
+        diags_.add(parser::Severity::Note, "def-renamed", scene_.sourcePath, n->loc,
+                   "DEF '" + n->def + "' written as '" + name + "' (" +
+                       (base != n->def ? "not an XML name" : "used before") + ")");
+        ++report_.defsRenamed;
+      }
+      current_[n->def] = name;
+      n->def = name;
+    }
+    forEachNodeList(*n, [&](const std::string&, std::vector<NodePtr>& nodes) {
+      for (const NodePtr& c : nodes) node(c);
+    });
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Humanoids
+
+struct HumanoidParts {
+  std::vector<NodePtr> joints, segments, sites;
+};
+
+// Joints, segments and sites under `n` in document order, not entering nested humanoids.
+void collectParts(const NodePtr& n, std::unordered_set<const Node*>& seen, HumanoidParts& out) {
+  if (!n || !seen.insert(n.get()).second) return;
+  if (isNative(*n, "HAnimHumanoid")) return;
+  if (isNative(*n, "HAnimJoint")) out.joints.push_back(n);
+  if (isNative(*n, "HAnimSegment")) out.segments.push_back(n);
+  if (isNative(*n, "HAnimSite")) out.sites.push_back(n);
+  forEachNodeList(*n, [&](const std::string&, std::vector<NodePtr>& nodes) {
+    for (const NodePtr& c : nodes) collectParts(c, seen, out);
+  });
+}
+
+// HAnimSite children of an HAnimJoint move into the joint's only HAnimSegment (the schema allows
+// sites in segments, not in joints; a segment has no transform of its own, so nothing moves).
+void moveSitesIntoSegments(const NodePtr& n, std::unordered_set<const Node*>& seen,
+                           const Scene& scene, parser::Diagnostics& d, X3d4ExportReport& r) {
+  if (!n || !seen.insert(n.get()).second) return;
+  if (isNative(*n, "HAnimJoint")) {
+    if (Field* children = n->field("children")) {
+      std::vector<NodePtr>& kids = children->value.nodes;
+      std::vector<NodePtr> segments, sites;
+      for (const NodePtr& c : kids) {
+        if (c && isNative(*c, "HAnimSegment")) segments.push_back(c);
+        if (c && isNative(*c, "HAnimSite")) sites.push_back(c);
+      }
+      if (!sites.empty() && segments.size() == 1) {
+        Field& segKids = ensureNodeField(*segments[0], "children", FieldType::MFNode);
+        for (const NodePtr& s : sites) segKids.value.nodes.push_back(s);
+        std::erase_if(kids, [](const NodePtr& c) { return c && isNative(*c, "HAnimSite"); });
+        r.sitesMoved += static_cast<int>(sites.size());
+      } else if (!sites.empty()) {
+        for (const NodePtr& s : sites)
+          d.warning("site-under-joint", scene.sourcePath, s->loc,
+                    "HAnimSite directly under HAnimJoint (the X3D 4.0 schema wants it in an "
+                    "HAnimSegment; the joint has " +
+                        std::to_string(segments.size()) + " segments, so it stays)");
+      }
+    }
+  }
+  forEachNodeList(*n, [&](const std::string&, std::vector<NodePtr>& nodes) {
+    for (const NodePtr& c : nodes) moveSitesIntoSegments(c, seen, scene, d, r);
+  });
+}
+
+std::string defaultDefFor(const Node& n, std::string_view kind) {
+  const Field* name = n.field("name");
+  if (name && !name->value.strings.empty() && !name->value.strings[0].empty())
+    return asNcName("hanim_" + name->value.strings[0]);
+  return "hanim_" + std::string(kind);
+}
+
+// One of the lists: existing entries of the right kind kept in order, the rest appended.
+void fillList(Node& humanoid, const std::string& fieldName, std::string_view type,
+              const std::vector<NodePtr>& found, DefRegistry& defs, const Scene& scene,
+              parser::Diagnostics& d, X3d4ExportReport& r) {
+  Field& f = ensureNodeField(humanoid, fieldName, FieldType::MFNode);
+  std::vector<NodePtr> list;
+  std::unordered_set<const Node*> inList;
+  for (const NodePtr& n : f.value.nodes) {
+    if (!n || !isNative(*n, type)) {
+      d.warning("list-entry-dropped", scene.sourcePath, n ? n->loc : f.loc,
+                "HAnimHumanoid." + fieldName + ": " + (n ? n->type : std::string("NULL")) +
+                    " entry dropped (the list holds " + std::string(type) + " nodes)");
+      ++r.listEntriesDropped;
+      continue;
+    }
+    if (inList.insert(n.get()).second) list.push_back(n);
+  }
+  for (const NodePtr& n : found) {
+    if (inList.insert(n.get()).second) {
+      list.push_back(n);
+      ++r.listEntriesAdded;
+    }
+  }
+  std::string_view kind = type.substr(5);  // "Joint"
+  std::string lowerKind(kind);
+  lowerKind[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(lowerKind[0])));
+  for (const NodePtr& n : list) {
+    if (!n->def.empty()) continue;
+    n->def = defs.unique(defaultDefFor(*n, lowerKind));
+    ++r.defsAdded;
+  }
+  f.value.nodes = std::move(list);
+}
+
+// Field order of HAnimHumanoid: plain fields, then node fields so that every DEF comes before
+// its USEs (the lists hold only USEs of skeleton nodes) and skinCoord comes before the skin.
+int humanoidFieldRank(const Field& f) {
+  static const std::map<std::string, int, std::less<>> kRank = {{"metadata", 1},
+                                                                {"skeleton", 2},
+                                                                {"viewpoints", 3},
+                                                                {"skinBindingCoords", 4},
+                                                                {"skinBindingNormals", 5},
+                                                                {"skinCoord", 6},
+                                                                {"skinNormal", 7},
+                                                                {"skin", 8},
+                                                                {"joints", 9},
+                                                                {"segments", 10},
+                                                                {"sites", 11},
+                                                                {"motions", 12}};
+  if (!parser::isNodeType(f.value.type)) return 0;
+  auto it = kRank.find(f.name);
+  return it == kRank.end() ? 13 : it->second;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Motions
+
+struct MotionPlace {
+  NodePtr motion;
+  std::vector<NodePtr>* list;  // the parent's field (or nullptr for a root statement)
+};
+
+void findStrayMotions(const NodePtr& n, std::unordered_set<const Node*>& seen,
+                      std::vector<MotionPlace>& out) {
+  if (!n || !seen.insert(n.get()).second) return;
+  forEachNodeList(*n, [&](const std::string& field, std::vector<NodePtr>& nodes) {
+    bool inMotions = isNative(*n, "HAnimHumanoid") && field == "motions";
+    for (const NodePtr& c : nodes) {
+      if (c && !inMotions && isNative(*c, "HAnimMotion")) out.push_back({c, &nodes});
+      findStrayMotions(c, seen, out);
+    }
+  });
+}
+
+// ---------------------------------------------------------------------------------------------
+// Defaults
+
+bool sameValue(const FieldValue& a, const FieldValue& b) {
+  return a.numbers == b.numbers && a.strings == b.strings;
+}
+
+int removeDefaults(Node& n) {
+  const NodeTypeInfo* info = builtIn(n);
+  if (!info) return 0;
+  bool humanoid = info->name == "HAnimHumanoid";
+  std::size_t before = n.fields.size();
+  std::erase_if(n.fields, [&](const Field& f) {
+    if (humanoid && f.name == "version") return true;  // X3D 4 allows only HAnim "2.0"
+    const parser::FieldInfo* fi = info->findField(f.name);
+    if (!fi || fi->name != f.name || f.value.type != fi->type) return false;
+    if (parser::isNodeType(fi->type)) return f.value.nodes.empty();
+    if (fi->defaultValue.empty() && !parser::isMultiple(fi->type) &&
+        fi->type != FieldType::SFString)
+      return false;  // no default known
+    return sameValue(f.value, parser::valueFromText(fi->defaultValue, fi->type));
+  });
+  return static_cast<int>(before - n.fields.size());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Profile and components
+
+using Levels = std::map<std::string, int, std::less<>>;
+
+// ISO/IEC 19775-1:2023 (X3D 4.0) profile tables (Annex B Interchange, Annex E Immersive); X_ITE
+// 15's SupportedProfiles agree.
+const Levels& interchangeProfile() {
+  static const Levels k = {{"Core", 1},          {"EnvironmentalEffects", 1},
+                           {"Geometry3D", 2},    {"Grouping", 1},
+                           {"Interpolation", 2}, {"Lighting", 1},
+                           {"Navigation", 1},    {"Networking", 1},
+                           {"Rendering", 3},     {"Shape", 1},
+                           {"Texturing", 2},     {"Time", 1}};
+  return k;
+}
+const Levels& immersiveProfile() {
+  static const Levels k = {{"Core", 2},
+                           {"EnvironmentalEffects", 2},
+                           {"EnvironmentalSensor", 2},
+                           {"EventUtilities", 1},
+                           {"Geometry2D", 1},
+                           {"Geometry3D", 4},
+                           {"Grouping", 2},
+                           {"Interpolation", 2},
+                           {"KeyDeviceSensor", 2},
+                           {"Lighting", 2},
+                           {"Navigation", 2},
+                           {"Networking", 3},
+                           {"PointingDeviceSensor", 1},
+                           {"Rendering", 3},
+                           {"Scripting", 1},
+                           {"Shape", 2},
+                           {"Sound", 1},
+                           {"Text", 2},
+                           {"Texturing", 3},
+                           {"Time", 1}};
+  return k;
+}
+
+std::vector<parser::Component> extraComponents(const Levels& used, const Levels& profile) {
+  std::vector<parser::Component> out;
+  for (const auto& [name, level] : used) {
+    auto it = profile.find(name);
+    if (it == profile.end() || it->second < level) {
+      parser::Component c;
+      c.name = name;
+      c.level = level;
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+void usedComponents(const Body& body, Levels& used, std::set<std::string>& unknown,
+                    std::unordered_set<const Node*>& seen);
+
+void usedInNode(const NodePtr& n, Levels& used, std::set<std::string>& unknown,
+                std::unordered_set<const Node*>& seen) {
+  if (!n || !seen.insert(n.get()).second) return;
+  if (const NodeTypeInfo* info = builtIn(*n)) {
+    int& level = used[std::string(info->component)];
+    level = std::max(level, info->level);
+  } else if (n->unknownType) {
+    unknown.insert(n->type);
+  }
+  forEachNodeList(*n, [&](const std::string&, std::vector<NodePtr>& nodes) {
+    for (const NodePtr& c : nodes) usedInNode(c, used, unknown, seen);
+  });
+}
+
+void usedComponents(const Body& body, Levels& used, std::set<std::string>& unknown,
+                    std::unordered_set<const Node*>& seen) {
+  for (const Statement& s : body.statements) {
+    if (const NodePtr* n = std::get_if<NodePtr>(&s)) usedInNode(*n, used, unknown, seen);
+    if (const auto* p = std::get_if<std::shared_ptr<parser::ProtoDecl>>(&s)) {
+      if (!*p) continue;
+      usedComponents((*p)->body, used, unknown, seen);
+      for (parser::FieldDecl& f : (*p)->interface)
+        for (const NodePtr& c : f.value.nodes) usedInNode(c, used, unknown, seen);
+    }
+  }
+}
+
+}  // namespace x3d4_export_detail
+
+X3d4ExportReport prepareForX3d4(parser::Scene& scene, parser::Diagnostics& diagnostics) {
+  using namespace x3d4_export_detail;
+  X3d4ExportReport report;
+
+  std::vector<NodePtr> humanoids;
+  bool protoHumanoid = false;
+  parser::forEachNode(scene.body, [&](const NodePtr& n) {
+    if (hanimKind(*n) != HAnimKind::Humanoid) return;
+    if (isNative(*n, "HAnimHumanoid")) {
+      humanoids.push_back(n);
+    } else if (!protoHumanoid) {
+      protoHumanoid = true;
+      diagnostics.error("proto-humanoid", scene.sourcePath, n->loc,
+                        "humanoid '" + n->type +
+                            "' is a PROTO instance (H-Anim 1.1): run `hanim upgrade` first to "
+                            "make native X3D HAnim nodes");
+    }
+  });
+  if (protoHumanoid) return report;
+  report.humanoids = static_cast<int>(humanoids.size());
+
+  DefRenamer renamer(scene, diagnostics, report);
+  renamer.run();
+  DefRegistry& defs = renamer.registry;
+
+  // Motions outside a humanoid are played by no one in X_ITE: give them to the only humanoid.
+  {
+    std::vector<MotionPlace> stray;
+    std::unordered_set<const Node*> seen;
+    for (const Statement& s : scene.body.statements)
+      if (const NodePtr* n = std::get_if<NodePtr>(&s))
+        if (*n && isNative(**n, "HAnimMotion")) stray.push_back({*n, nullptr});
+    for (const NodePtr& root : scene.rootNodes()) findStrayMotions(root, seen, stray);
+    for (const MotionPlace& m : stray) {
+      if (humanoids.size() != 1) {
+        diagnostics.warning("motion-outside-humanoid", scene.sourcePath, m.motion->loc,
+                            "HAnimMotion outside an HAnimHumanoid's motions is not played, and "
+                            "the scene has " +
+                                std::to_string(humanoids.size()) + " humanoids to move it into");
+        continue;
+      }
+      if (m.list) {
+        std::erase(*m.list, m.motion);
+      } else {
+        std::erase_if(scene.body.statements, [&](const Statement& s) {
+          const NodePtr* n = std::get_if<NodePtr>(&s);
+          return n && *n == m.motion;
+        });
+      }
+      std::vector<NodePtr>& motions =
+          ensureNodeField(*humanoids[0], "motions", FieldType::MFNode).value.nodes;
+      if (std::find(motions.begin(), motions.end(), m.motion) == motions.end()) {
+        motions.push_back(m.motion);
+        ++report.motionsMoved;
+      }
+    }
+  }
+
+  for (const NodePtr& h : humanoids) {
+    std::unordered_set<const Node*> seenSites;
+    for (const char* field : {"skeleton", "viewpoints"})
+      if (Field* f = h->field(field))
+        for (const NodePtr& c : f->value.nodes)
+          moveSitesIntoSegments(c, seenSites, scene, diagnostics, report);
+    HumanoidParts parts;
+    std::unordered_set<const Node*> seen;
+    for (const char* field : {"skeleton", "viewpoints"})
+      if (Field* f = h->field(field))
+        for (const NodePtr& c : f->value.nodes) collectParts(c, seen, parts);
+    fillList(*h, "joints", "HAnimJoint", parts.joints, defs, scene, diagnostics, report);
+    fillList(*h, "segments", "HAnimSegment", parts.segments, defs, scene, diagnostics, report);
+    fillList(*h, "sites", "HAnimSite", parts.sites, defs, scene, diagnostics, report);
+    if (Field* motions = h->field("motions"))
+      for (const NodePtr& m : motions->value.nodes)
+        if (m && isNative(*m, "HAnimMotion")) m->containerField = "motions";
+    std::stable_sort(h->fields.begin(), h->fields.end(), [](const Field& a, const Field& b) {
+      return humanoidFieldRank(a) < humanoidFieldRank(b);
+    });
+  }
+
+  parser::forEachNode(scene.body,
+                      [&](const NodePtr& n) { report.defaultsRemoved += removeDefaults(*n); });
+
+  Levels used;
+  std::set<std::string> unknown;
+  std::unordered_set<const Node*> seen;
+  usedComponents(scene.body, used, unknown, seen);
+  for (const std::string& t : unknown) {
+    diagnostics.warning("unknown-node-type", scene.sourcePath, {},
+                        "'" + t + "' is not an X3D 4.0 node: X_ITE and X3DOM will reject it");
+    report.unknownNodeTypes.push_back(t);
+  }
+  std::vector<parser::Component> interchange = extraComponents(used, interchangeProfile());
+  std::vector<parser::Component> immersive = extraComponents(used, immersiveProfile());
+  bool useImmersive = immersive.size() < interchange.size();
+  scene.profile = useImmersive ? "Immersive" : "Interchange";
+  scene.components = useImmersive ? immersive : interchange;
+  scene.version = "4.0";
+  if (scene.encoding == parser::Encoding::Vrml97) scene.encoding = parser::Encoding::Classic;
+  report.profile = scene.profile;
+  report.components = scene.components;
+  report.ok = true;
+  return report;
+}
+
+}  // namespace hanim

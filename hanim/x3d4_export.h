@@ -1,0 +1,63 @@
+// Preparing a scene for the web viewers: rewrites a parser::Scene in place so that the X3D 4.0
+// written from it loads in X_ITE and X3DOM without errors or warnings and validates against the
+// X3D 4.0 schema. It lives in hanim/ and not in parser/ because most of the work is H-Anim
+// meaning (which nodes are joints, segments, sites, motions of which humanoid); parser/ knows
+// nothing of H-Anim.
+//
+// What it does, in this order:
+//   1. DEF names: made valid XML IDs (NCName) and unique in the scene's scope (the first node
+//      keeps a name, later ones get `_2`, `_3`, …); ROUTEs, IMPORT and EXPORT follow the renames
+//      (a ROUTE names the latest DEF before it, as the readers resolve it).
+//   2. Per native HAnimHumanoid: the `joints`, `segments` and `sites` lists hold a USE of every
+//      HAnimJoint / HAnimSegment / HAnimSite of the skeleton (and `viewpoints`). Entries already
+//      there keep their order (jointBinding* and skin weights refer to it); missing ones are
+//      appended in document order; NULLs and nodes of the wrong kind are dropped. Listed nodes
+//      without a DEF get `hanim_<name>` (unique). X_ITE drives skin and HAnimMotion only from
+//      `joints`.
+//   3. HAnimSite directly under an HAnimJoint (not allowed by the 4.0 schema) moves into that
+//      joint's HAnimSegment when it has exactly one (same transform: a segment has none).
+//   4. HAnimMotion nodes outside a humanoid move into the `motions` of the only humanoid, and
+//      every motion in `motions` is written with containerField='motions'.
+//   5. Humanoid fields in a fixed order: plain fields, skeleton, viewpoints, skinBinding*,
+//      skinCoord, skinNormal, skin (so skinCoord comes before the skin that USEs it), joints,
+//      segments, sites, motions.
+//   6. HAnimHumanoid `version` (only "2.0" is valid in X3D 4) and every field equal to its X3D
+//      4.0 default are removed (node_table.h), in every built-in node outside PROTO bodies.
+//   7. Header: version 4.0, the smallest of the Interchange / Immersive / Full profiles that
+//      needs the fewest extra `component` statements, plus one for every component (HAnim at
+//      the level its nodes need: 2 with HAnimMotion) the profile lacks or has at a lower level.
+// Numbers need nothing: the writers always use formatNumber (round-trip precision).
+//
+// PROTO-based (H-Anim 1.1) humanoids are not converted here: they give the error
+// "proto-humanoid" and the scene is left unchanged (`hanim upgrade` makes native nodes first).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "parser/diagnostic.h"
+#include "parser/scene.h"
+
+namespace hanim {
+
+struct X3d4ExportReport {
+  bool ok = false;  // false: a PROTO humanoid, nothing changed
+  std::string profile;
+  std::vector<parser::Component> components;  // as written into the scene
+  int humanoids = 0;
+  int listEntriesAdded = 0;  // USE entries added to joints/segments/sites
+  int listEntriesDropped = 0;
+  int defsAdded = 0;    // DEF names given to listed nodes
+  int defsRenamed = 0;  // invalid or duplicate DEF names changed
+  int sitesMoved = 0;
+  int motionsMoved = 0;
+  int defaultsRemoved = 0;  // fields dropped because they hold their default value
+  std::vector<std::string> unknownNodeTypes;  // node types X3D 4.0 does not define (kept)
+};
+
+// Rewrites `scene` for X3D 4.0 web viewers (see above). Diagnostics (all about the scene's
+// source file): error "proto-humanoid"; warnings "unknown-node-type", "site-under-joint",
+// "motion-outside-humanoid", "list-entry-dropped"; notes "def-renamed".
+X3d4ExportReport prepareForX3d4(parser::Scene& scene, parser::Diagnostics& diagnostics);
+
+}  // namespace hanim
