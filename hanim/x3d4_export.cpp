@@ -386,6 +386,44 @@ void usedComponents(const Body& body, Levels& used, std::set<std::string>& unkno
   }
 }
 
+// ROUTEs whose node is never named in the scene, or whose field the node type does not have
+// (Castle's HAnimSegment.set_translation), are dropped: X_ITE warns about each and ignores it.
+void dropBrokenRoutes(Scene& scene, parser::Diagnostics& d) {
+  std::unordered_map<std::string, const Node*> named;
+  parser::forEachNode(scene.body, [&](const NodePtr& n) {
+    if (!n->def.empty()) named.emplace(n->def, n.get());
+  });
+  for (const Statement& s : scene.body.statements)
+    if (const parser::Import* im = std::get_if<parser::Import>(&s))
+      named.emplace(im->as.empty() ? im->exportedName : im->as, nullptr);
+  auto problem = [&](const std::string& node, const std::string& field) -> std::string {
+    auto it = named.find(node);
+    if (it == named.end()) return "no node is named '" + node + "'";
+    if (!it->second) return {};
+    if (const NodeTypeInfo* info = builtIn(*it->second)) {
+      if (!info->findField(field))
+        return std::string(info->name) + " has no field '" + field + "'";
+    } else if (const parser::ProtoDecl* p = it->second->proto) {
+      std::string_view f = field;
+      if (!p->findField(f) && f.starts_with("set_")) f.remove_prefix(4);
+      if (!p->findField(f) && f.ends_with("_changed")) f.remove_suffix(8);
+      if (!p->findField(f)) return "PROTO " + p->name + " has no field '" + field + "'";
+    }
+    return {};
+  };
+  std::erase_if(scene.body.statements, [&](const Statement& s) {
+    const parser::Route* r = std::get_if<parser::Route>(&s);
+    if (!r) return false;
+    std::string why = problem(r->fromNode, r->fromField);
+    if (why.empty()) why = problem(r->toNode, r->toField);
+    if (why.empty()) return false;
+    d.warning("route-dropped", scene.sourcePath, r->loc,
+              "ROUTE " + r->fromNode + "." + r->fromField + " TO " + r->toNode + "." +
+                  r->toField + " dropped: " + why);
+    return true;
+  });
+}
+
 }  // namespace x3d4_export_detail
 
 X3d4ExportReport prepareForX3d4(parser::Scene& scene, parser::Diagnostics& diagnostics) {
@@ -412,6 +450,7 @@ X3d4ExportReport prepareForX3d4(parser::Scene& scene, parser::Diagnostics& diagn
   DefRenamer renamer(scene, diagnostics, report);
   renamer.run();
   DefRegistry& defs = renamer.registry;
+  dropBrokenRoutes(scene, diagnostics);
 
   // Motions outside a humanoid are played by no one in X_ITE: give them to the only humanoid.
   {
@@ -447,6 +486,11 @@ X3d4ExportReport prepareForX3d4(parser::Scene& scene, parser::Diagnostics& diagn
   }
 
   for (const NodePtr& h : humanoids) {
+    if (Field* skeleton = h->field("skeleton")) {  // a root listed twice is drawn twice
+      std::unordered_set<const Node*> once;
+      std::erase_if(skeleton->value.nodes,
+                    [&](const NodePtr& n) { return n && !once.insert(n.get()).second; });
+    }
     std::unordered_set<const Node*> seenSites;
     for (const char* field : {"skeleton", "viewpoints"})
       if (Field* f = h->field(field))
