@@ -401,8 +401,7 @@ void dropBrokenRoutes(Scene& scene, parser::Diagnostics& d) {
     if (it == named.end()) return "no node is named '" + node + "'";
     if (!it->second) return {};
     if (const NodeTypeInfo* info = builtIn(*it->second)) {
-      if (!info->findField(field))
-        return std::string(info->name) + " has no field '" + field + "'";
+      if (!info->findField(field)) return std::string(info->name) + " has no field '" + field + "'";
     } else if (const parser::ProtoDecl* p = it->second->proto) {
       std::string_view f = field;
       if (!p->findField(f) && f.starts_with("set_")) f.remove_prefix(4);
@@ -418,8 +417,8 @@ void dropBrokenRoutes(Scene& scene, parser::Diagnostics& d) {
     if (why.empty()) why = problem(r->toNode, r->toField);
     if (why.empty()) return false;
     d.warning("route-dropped", scene.sourcePath, r->loc,
-              "ROUTE " + r->fromNode + "." + r->fromField + " TO " + r->toNode + "." +
-                  r->toField + " dropped: " + why);
+              "ROUTE " + r->fromNode + "." + r->fromField + " TO " + r->toNode + "." + r->toField +
+                  " dropped: " + why);
     return true;
   });
 }
@@ -486,6 +485,21 @@ X3d4ExportReport prepareForX3d4(parser::Scene& scene, parser::Diagnostics& diagn
   }
 
   for (const NodePtr& h : humanoids) {
+    // HAnimHumanoid has no `children` in X3D 4.0 (4.1 adds it); the XML reader puts a Metadata
+    // child without containerField there. One such node is the humanoid's metadata.
+    if (Field* children = h->field("children")) {
+      std::vector<NodePtr>& kids = children->value.nodes;
+      Field* meta = h->field("metadata");
+      if (kids.size() == 1 && kids[0] && kids[0]->type.starts_with("Metadata") &&
+          (!meta || meta->value.nodes.empty())) {
+        ensureNodeField(*h, "metadata", FieldType::SFNode).value.nodes = {kids[0]};
+        h->fields.erase(h->fields.begin() + (h->field("children") - h->fields.data()));
+      } else if (!kids.empty()) {
+        diagnostics.warning("humanoid-children", scene.sourcePath, h->loc,
+                            "HAnimHumanoid.children is X3D 4.1, not 4.0: its " +
+                                std::to_string(kids.size()) + " nodes are kept there");
+      }
+    }
     if (Field* skeleton = h->field("skeleton")) {  // a root listed twice is drawn twice
       std::unordered_set<const Node*> once;
       std::erase_if(skeleton->value.nodes,

@@ -9,7 +9,8 @@
 //      keeps a name, later ones get `_2`, `_3`, …); ROUTEs, IMPORT and EXPORT follow the renames
 //      (a ROUTE names the latest DEF before it, as the readers resolve it).
 //      ROUTEs naming no node of the scene, or a field the node's type lacks, are dropped.
-//   2. Per native HAnimHumanoid (a skeleton root listed twice is kept once): the `joints`, `segments` and `sites` lists hold a USE of every
+//   2. Per native HAnimHumanoid (a skeleton root listed twice is kept once; a lone Metadata node
+//      in the 4.1-only `children` becomes its `metadata`): the `joints`, `segments` and `sites` lists hold a USE of every
 //      HAnimJoint / HAnimSegment / HAnimSite of the skeleton (and `viewpoints`). Entries already
 //      there keep their order (jointBinding* and skin weights refer to it); missing ones are
 //      appended in document order; NULLs and nodes of the wrong kind are dropped. Listed nodes
@@ -58,7 +59,8 @@ struct X3d4ExportReport {
 
 // Rewrites `scene` for X3D 4.0 web viewers (see above). Diagnostics (all about the scene's
 // source file): error "proto-humanoid"; warnings "unknown-node-type", "site-under-joint",
-// "motion-outside-humanoid", "list-entry-dropped", "route-dropped"; notes "def-renamed".
+// "motion-outside-humanoid", "list-entry-dropped", "route-dropped",
+// "humanoid-children"; notes "def-renamed".
 X3d4ExportReport prepareForX3d4(parser::Scene& scene, parser::Diagnostics& diagnostics);
 
 }  // namespace hanim

@@ -1,8 +1,9 @@
 // prepareForX3d4 on small scenes written inline: every rewrite it promises, checked on the
 // scene and on the XML written from it.
+#include "hanim/x3d4_export.h"
+
 #include <doctest/doctest.h>
 
-#include "hanim/x3d4_export.h"
 #include "parser/read.h"
 #include "parser/write.h"
 
@@ -165,9 +166,10 @@ TEST_CASE("prepareForX3d4 writes X3D 4.0 with the smallest profile and the HAnim
 
   // A Script (Scripting, not in Interchange) and a Text (Text 1) tip it to Immersive; the
   // HAnimMotion needs HAnim level 2.
-  parser::Scene t = read(std::string(kHumanoid).replace(
-      std::string(kHumanoid).find("</HAnimHumanoid>"), 0,
-      "<HAnimMotion DEF='M'/>") + "<Script/><Shape><Text/></Shape><TouchSensor/>");
+  parser::Scene t =
+      read(std::string(kHumanoid).replace(std::string(kHumanoid).find("</HAnimHumanoid>"), 0,
+                                          "<HAnimMotion DEF='M'/>") +
+           "<Script/><Shape><Text/></Shape><TouchSensor/>");
   X3d4ExportReport r2 = prepareForX3d4(t, d);
   CHECK(r2.profile == "Immersive");
   REQUIRE(t.components.size() == 1);
