@@ -1,0 +1,305 @@
+#include "ik/workspace.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <random>
+#include <unordered_map>
+
+#include "hanim/forward_kinematics.h"
+#include "ik/dofs.h"
+
+namespace hanim::ik {
+
+std::vector<Quat> spreadRotations(int n) {
+  std::vector<Quat> out;
+  if (n <= 0) return out;
+  constexpr double kPhi = 1.4142135623730951, kPsi = 1.533751168755204288118041;
+  out.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double s = i + 0.5;
+    const double r = std::sqrt(s / n), big = std::sqrt(1 - s / n);
+    const double a = 2 * M_PI * s / kPhi, b = 2 * M_PI * s / kPsi;
+    out.emplace_back(big * std::cos(b), r * std::sin(a), r * std::cos(a), big * std::sin(b));
+    out.back().normalize();
+  }
+  return out;
+}
+
+namespace {
+namespace workspace_detail {
+
+struct VoxelKey {
+  std::int64_t operator()(const std::array<int, 3>& i) const {
+    return (static_cast<std::int64_t>(i[0]) * 73856093) ^
+           (static_cast<std::int64_t>(i[1]) * 19349663) ^
+           (static_cast<std::int64_t>(i[2]) * 83492791);
+  }
+};
+
+// Per voxel while sampling: its index into the result and the orientation cells it reached.
+struct Bins {
+  std::unordered_map<std::array<int, 3>, int, VoxelKey> index;
+  std::vector<std::vector<std::uint64_t>> cells;
+};
+
+// Uniform random rotation (Shoemake 1992).
+Quat randomRotation(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const double u1 = u(rng), u2 = 2 * M_PI * u(rng), u3 = 2 * M_PI * u(rng);
+  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+  return Quat(b * std::cos(u3), a * std::sin(u2), a * std::cos(u2), b * std::sin(u3));
+}
+
+}  // namespace workspace_detail
+}  // namespace
+
+WorkspaceResult sampleWorkspace(const Humanoid& h, int from, int to,
+                                const std::optional<Effector>& tipIn,
+                                const WorkspaceOptions& options, const Pose* poseIn,
+                                const WorkspaceProgress& progress) {
+  using namespace workspace_detail;
+  WorkspaceResult res;
+  const int n = h.jointCount();
+  if (from < 0 || to < 0 || from >= n || to >= n) {
+    res.error = "no such joint";
+    return res;
+  }
+  res.joints = chainJoints(h, from, to);
+  if (res.joints.empty()) {
+    res.error = "'" + h.joints[to].name + "' is not below '" + h.joints[from].name + "'";
+    return res;
+  }
+  res.tip = tipIn ? *tipIn : jointCentre(h, to);
+  // The tip must move with TO: its joint is TO or below it.
+  if (res.tip.joint < 0 || chainJoints(h, to, res.tip.joint).empty()) {
+    res.error = "the tip '" + res.tip.name + "' does not move with '" + h.joints[to].name + "'";
+    return res;
+  }
+  const Pose start = poseIn ? *poseIn : restPose(h);
+  if (start.jointCount() != n) {
+    res.error = "the pose does not match the humanoid";
+    return res;
+  }
+  const DofSet dofs = buildDofSet(h, {.joints = res.joints});
+  res.dofs = dofs.size();
+
+  Globals g;
+  computeGlobals(h, start, g);
+  res.base = g.worldCenters[from];
+  const Affine toWorld = g.humanoidToWorld;
+  auto tipFrame = [&](const std::vector<Affine>& joints) {
+    Affine local = Affine::Identity();
+    local.translation() = res.tip.localPoint;
+    local.linear() = res.tip.localRotation.toRotationMatrix();
+    return Affine(toWorld * joints[res.tip.joint] * local);
+  };
+  const Affine restTip = tipFrame(g.joints);
+
+  // Planar: every rotation DOF's world axis parallel at the start pose.
+  std::vector<Vec3> axes;
+  for (const JointDofs& jd : dofs.joints) {
+    if (jd.rotationCount == 0) continue;
+    const int j = jd.joint;
+    Eigen::Matrix3d a = h.parents[j] >= 0
+                            ? Eigen::Matrix3d(toWorld.linear() * g.joints[h.parents[j]].linear())
+                            : Eigen::Matrix3d(toWorld.linear());
+    if (h.hasOffset[j]) a = a * h.offsets[j].linear();
+    const Eigen::Matrix3d al = a * jd.limitOrientation.toRotationMatrix();
+    if (jd.rotation == DofKind::Ball) {
+      axes.push_back(al.col(0));
+      axes.push_back(al.col(1));
+      continue;
+    }
+    const Vec3 e = eulerAngles(jd.limitOrientation, start.rotation[j]);
+    const Eigen::Matrix3d rx = Eigen::AngleAxisd(e.x(), Vec3::UnitX()).toRotationMatrix();
+    const Eigen::Matrix3d ry = Eigen::AngleAxisd(e.y(), Vec3::UnitY()).toRotationMatrix();
+    const Vec3 ax[3] = {al.col(0), al * rx.col(1), al * rx * ry.col(2)};
+    for (int k = 0; k < 3; ++k)
+      if (jd.rotationDof[k] >= 0 && dofs.dofs[jd.rotationDof[k]].gain > 0)
+        axes.push_back(ax[k].normalized());
+  }
+  bool planar = !axes.empty();
+  for (const Vec3& a : axes) planar &= a.cross(axes.front()).norm() < 1e-9;
+  res.dimension = planar ? 2 : 3;
+  if (planar) {
+    res.planeNormal = axes.front().normalized();
+    res.planeU = res.planeNormal.unitOrthogonal();
+    res.planeV = res.planeNormal.cross(res.planeU);
+  }
+
+  // Reach: the sum of the distances along the chain from the base to the tip.
+  double reach = 0;
+  {
+    const std::vector<int> path = chainJoints(h, from, res.tip.joint);
+    for (std::size_t i = 1; i < path.size(); ++i)
+      reach += (g.worldCenters[path[i]] - g.worldCenters[path[i - 1]]).norm();
+    reach += (restTip.translation() - g.worldCenters[res.tip.joint]).norm();
+  }
+  res.voxel = options.voxel > 0 ? options.voxel : std::max(reach, 1e-3) / 40;
+  res.orientationCells =
+      options.orientationCells > 0 ? options.orientationCells : (planar ? 36 : 72);
+  const std::vector<Quat> cellCentres =
+      planar ? std::vector<Quat>{} : spreadRotations(res.orientationCells);
+  const std::size_t words = (static_cast<std::size_t>(res.orientationCells) + 63) / 64;
+
+  // Per DOF slot: the start pose's Euler angles (locked axes keep them).
+  std::vector<Vec3> startAngles(dofs.joints.size(), Vec3::Zero());
+  for (std::size_t s = 0; s < dofs.joints.size(); ++s)
+    if (dofs.joints[s].rotation == DofKind::Euler)
+      startAngles[s] =
+          eulerAngles(dofs.joints[s].limitOrientation, start.rotation[dofs.joints[s].joint]);
+
+  Pose pose = start;
+  std::vector<Affine> joints(static_cast<std::size_t>(n));
+  Bins bins;
+  const Quat restOrientation(restTip.linear());
+  res.minDistance = std::numeric_limits<double>::infinity();
+  auto record = [&]() {
+    computeJointMatrices(h, pose, joints);
+    const Affine f = tipFrame(joints);
+    const Vec3 p = f.translation();
+    const Vec3 d = p - res.base;
+    std::array<int, 3> idx{};
+    if (planar) {
+      idx = {static_cast<int>(std::lround(d.dot(res.planeU) / res.voxel)),
+             static_cast<int>(std::lround(d.dot(res.planeV) / res.voxel)), 0};
+    } else {
+      for (int k = 0; k < 3; ++k) idx[k] = static_cast<int>(std::lround(d[k] / res.voxel));
+    }
+    auto [it, inserted] = bins.index.try_emplace(idx, static_cast<int>(res.voxels.size()));
+    if (inserted) {
+      WorkspaceVoxel v;
+      v.index = idx;
+      v.centre = planar ? Vec3(res.base + res.voxel * (idx[0] * res.planeU + idx[1] * res.planeV))
+                        : Vec3(res.base + res.voxel * Vec3(idx[0], idx[1], idx[2]));
+      res.voxels.push_back(v);
+      bins.cells.emplace_back(words, 0);
+    }
+    WorkspaceVoxel& v = res.voxels[static_cast<std::size_t>(it->second)];
+    ++v.samples;
+    const Quat q(f.linear());
+    int cell = 0;
+    if (planar) {
+      const Quat rel = (q * restOrientation.conjugate()).normalized();
+      const double angle = 2 * std::atan2(rel.vec().dot(res.planeNormal), rel.w());
+      const double unit = (std::remainder(angle, 2 * M_PI) + M_PI) / (2 * M_PI);  // [0, 1]
+      cell = std::min(res.orientationCells - 1,
+                      static_cast<int>(std::floor(unit * res.orientationCells)));
+    } else {
+      double best = -1;
+      for (std::size_t c = 0; c < cellCentres.size(); ++c) {
+        const double dot = std::abs(cellCentres[c].dot(q));
+        if (dot > best) best = dot, cell = static_cast<int>(c);
+      }
+    }
+    bins.cells[static_cast<std::size_t>(it->second)][static_cast<std::size_t>(cell) / 64] |=
+        std::uint64_t{1} << (cell % 64);
+    res.points.push_back(p);
+    const double dist = d.norm();
+    res.minDistance = std::min(res.minDistance, dist);
+    res.maxDistance = std::max(res.maxDistance, dist);
+    ++res.sampleCount;
+  };
+  auto setAngles = [&](std::size_t slot, const Vec3& a) {
+    const JointDofs& jd = dofs.joints[slot];
+    pose.rotation[jd.joint] = eulerRotation(jd.limitOrientation, a);
+  };
+
+  // Grid over the Euler DOFs (ball joints keep the start rotation on the grid).
+  long long gridTotal = 0;
+  std::vector<int> gridDofs;
+  if (options.gridPerDof > 1) {
+    for (int d = 0; d < dofs.size(); ++d)
+      if (dofs.dofs[d].kind == DofKind::Euler && dofs.dofs[d].gain > 0) gridDofs.push_back(d);
+    gridTotal = 1;
+    for (std::size_t i = 0; i < gridDofs.size() && gridTotal < (1LL << 40); ++i)
+      gridTotal *= options.gridPerDof;
+    if (gridTotal > 200'000'000) gridTotal = 0;  // too many: random samples only
+  }
+  const long long total = gridTotal + std::max(0, options.samples);
+  const long long progressEvery = std::max(1LL, total / 100);
+  long long done = 0;
+  auto tick = [&] {
+    if (progress && (++done % progressEvery == 0 || done == total)) progress(done, total);
+  };
+  res.points.reserve(static_cast<std::size_t>(total));
+
+  auto range = [](const Dof& d, double& lo, double& hi) {
+    lo = std::isfinite(d.lower) ? d.lower : -M_PI;
+    hi = std::isfinite(d.upper) ? d.upper : M_PI;
+  };
+  if (gridTotal > 0) {
+    std::vector<int> counter(gridDofs.size(), 0);
+    std::vector<Vec3> angles = startAngles;
+    for (long long s = 0; s < gridTotal; ++s) {
+      for (std::size_t i = 0; i < gridDofs.size(); ++i) {
+        const Dof& d = dofs.dofs[gridDofs[i]];
+        double lo, hi;
+        range(d, lo, hi);
+        angles[d.slot][d.axis] = lo + (hi - lo) * counter[i] / (options.gridPerDof - 1);
+      }
+      for (std::size_t slot = 0; slot < dofs.joints.size(); ++slot)
+        if (dofs.joints[slot].rotation == DofKind::Euler && dofs.joints[slot].rotationCount > 0)
+          setAngles(slot, angles[slot]);
+      record();
+      tick();
+      for (std::size_t i = 0; i < counter.size(); ++i) {
+        if (++counter[i] < options.gridPerDof) break;
+        counter[i] = 0;
+      }
+    }
+  }
+  std::mt19937_64 rng(options.seed);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int s = 0; s < options.samples; ++s) {
+    for (std::size_t slot = 0; slot < dofs.joints.size(); ++slot) {
+      const JointDofs& jd = dofs.joints[slot];
+      if (jd.rotationCount == 0) continue;
+      if (jd.rotation == DofKind::Ball) {
+        bool stiff = true;
+        for (int k = 0; k < 3; ++k) stiff &= dofs.dofs[jd.rotationDof[k]].gain <= 0;
+        if (!stiff) pose.rotation[jd.joint] = randomRotation(rng);
+        continue;
+      }
+      Vec3 a = startAngles[slot];
+      for (int k = 0; k < 3; ++k) {
+        const int d = jd.rotationDof[k];
+        if (d < 0 || dofs.dofs[d].gain <= 0) continue;
+        double lo, hi;
+        range(dofs.dofs[d], lo, hi);
+        a[k] = lo + (hi - lo) * unit(rng);
+      }
+      setAngles(slot, a);
+    }
+    record();
+    tick();
+  }
+  if (res.sampleCount == 0) {
+    res.minDistance = 0;
+    return res;
+  }
+
+  res.boxMin = res.boxMax = res.points.front();
+  for (const Vec3& p : res.points) {
+    res.boxMin = res.boxMin.cwiseMin(p);
+    res.boxMax = res.boxMax.cwiseMax(p);
+  }
+  const double cellMeasure = std::pow(res.voxel, res.dimension);
+  for (std::size_t v = 0; v < res.voxels.size(); ++v) {
+    int reached = 0;
+    for (std::uint64_t w : bins.cells[v]) reached += std::popcount(w);
+    res.voxels[v].cellsReached = reached;
+    res.voxels[v].dextrous = reached == res.orientationCells;
+    res.dextrousVoxels += res.voxels[v].dextrous;
+  }
+  res.measure = static_cast<double>(res.voxels.size()) * cellMeasure;
+  res.dextrousMeasure = res.dextrousVoxels * cellMeasure;
+  res.samplesPerVoxel = static_cast<double>(res.sampleCount) / res.voxels.size();
+  return res;
+}
+
+}  // namespace hanim::ik

@@ -1,0 +1,90 @@
+// The reachable and the dextrous workspace of a chain of joints, by sampling: in-limit poses of
+// the chain's joints (random, and optionally a grid over every DOF), forward kinematics, and the
+// end points binned into voxels (cubes of edge `voxel`; squares when the chain is planar).
+//
+// - Chain: the joints FROM..TO (TO and its ancestors up to FROM) move; every other joint keeps
+//   the file's pose. The end point is TO's centre, or `tip` (any joint centre or site that moves
+//   with TO, e.g. a fingertip site); its orientation is the tip's frame.
+// - Sampling per DOF (ik/dofs.h rules): a limited axis uniform in [lower, upper], a free axis
+//   uniform in [−π, π], a ball joint a uniform random rotation (Shoemake), a fully stiff axis
+//   (stiffness 1) kept. The grid (gridPerDof > 0) takes gridPerDof values per Euler DOF, ends
+//   included; it suits chains of 2–3 DOFs and is added to the random samples.
+// - Planar chains (every rotation axis parallel at rest, the usual "planar arm"): the workspace
+//   is a region of the plane through the end point perpendicular to that axis, so it is binned
+//   into squares and measured as an area (dimension 2); otherwise cubes and a volume.
+// - Voxels are centred on the chain's base (FROM's centre): the base is the centre of a voxel.
+//   The measure is (occupied voxels) × voxel² or ³, which overestimates a region by at most
+//   about half a voxel along its boundary (partly covered boundary voxels count whole).
+// - Dextrous workspace: the points reachable with every orientation. The practical test:
+//   orientation space is cut into `orientationCells` cells (planar: equal arcs of the rotation
+//   angle about the plane normal; 3D: the Voronoi cells of a near-uniform set of rotations,
+//   the super-Fibonacci spiral of Alexa 2022), and a voxel is dextrous when the samples whose
+//   end point falls in it reach every cell. It is a sampling estimate: a voxel needs far more
+//   samples than cells to qualify (WorkspaceResult::samplesPerVoxel says how many it had); a
+//   planar chain with equal links has exactly its base voxel dextrous, unequal links none.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hanim/humanoid.h"
+#include "hanim/pose.h"
+#include "ik/task.h"
+
+namespace hanim::ik {
+
+struct WorkspaceOptions {
+  int samples = 100000;      // random in-limit poses
+  int gridPerDof = 0;        // > 0: also a grid of this many values per Euler DOF
+  double voxel = 0;          // voxel edge, metres; 0 = 1/40 of the chain's reach
+  int orientationCells = 0;  // 0 = 36 (planar) or 72 (3D)
+  std::uint32_t seed = 1;
+};
+// Called now and then with (done, total) samples.
+using WorkspaceProgress = std::function<void(long long, long long)>;
+
+struct WorkspaceVoxel {
+  std::array<int, 3> index{};  // planar: (u, v, 0) in the plane basis
+  Vec3 centre = Vec3::Zero();  // world
+  int samples = 0;
+  int cellsReached = 0;  // orientation cells reached by its samples
+  bool dextrous = false;
+};
+
+struct WorkspaceResult {
+  std::string error;        // non-empty: nothing was sampled (bad chain, tip not below TO, ...)
+  std::vector<int> joints;  // the chain's joints, FROM first
+  Effector tip;
+  int dofs = 0;
+  int dimension = 3;                                    // 2 = planar chain (area), 3 = volume
+  Vec3 base = Vec3::Zero();                             // FROM's centre (world)
+  Vec3 planeNormal = Vec3::UnitZ();                     // planar: the common rotation axis
+  Vec3 planeU = Vec3::UnitX(), planeV = Vec3::UnitY();  // planar: in-plane basis
+  double voxel = 0;
+  int orientationCells = 0;
+  long long sampleCount = 0;
+  std::vector<Vec3> points;  // every sampled end point (world)
+  std::vector<WorkspaceVoxel> voxels;
+  Vec3 boxMin = Vec3::Zero(), boxMax = Vec3::Zero();  // of the sampled points
+  double minDistance = 0, maxDistance = 0;            // from the base, over the samples
+  double measure = 0;          // area (m²) or volume (m³) of the occupied voxels
+  double dextrousMeasure = 0;  // the same for the dextrous voxels
+  int dextrousVoxels = 0;
+  double samplesPerVoxel = 0;  // mean over occupied voxels
+  bool ok() const { return error.empty(); }
+};
+
+// Samples the workspace of the chain from joint `from` down to joint `to` (humanoid indices);
+// the end point is `tip` when given (nullopt: `to`'s centre). Joints outside the chain keep
+// `pose` (the file's rest pose when null).
+WorkspaceResult sampleWorkspace(const Humanoid& h, int from, int to,
+                                const std::optional<Effector>& tip = std::nullopt,
+                                const WorkspaceOptions& options = {}, const Pose* pose = nullptr,
+                                const WorkspaceProgress& progress = {});
+
+// A near-uniform set of n unit quaternions on SO(3) (super-Fibonacci spiral, Alexa 2022).
+std::vector<Quat> spreadRotations(int n);
+
+}  // namespace hanim::ik
