@@ -70,6 +70,7 @@ int taskRows(const IkModel& model, const Task& task) {
   switch (task.kind) {
     case TaskKind::Position:
     case TaskKind::Orientation:
+    case TaskKind::CenterOfMass:
       return 3;
     case TaskKind::Frame:
       return 6;
@@ -117,6 +118,11 @@ void updateKinematics(const IkModel& model, std::span<const Task> tasks, IkData&
   }
   for (std::size_t t = 0; t < tasks.size(); ++t) {
     const Effector& e = tasks[t].effector;
+    if (tasks[t].kind == TaskKind::CenterOfMass) {
+      data.effPosition[t] = centerOfMassOf(tasks[t], data);
+      data.effOrientation[t] = Quat::Identity();
+      continue;
+    }
     if (e.joint >= 0) {
       const Affine& g = data.joints[e.joint];
       data.effPosition[t] = data.toWorld * (g * e.localPoint);
@@ -174,6 +180,10 @@ void buildSystem(const IkModel& model, std::span<const Task> tasks, IkData& data
     const Task& task = tasks[t];
     const int row = data.taskRow[t];
     const double w = task.weight;
+    if (task.kind == TaskKind::CenterOfMass) {
+      centerOfMassRows(model, task, data, row, options);
+      continue;
+    }
     if (task.kind == TaskKind::Posture) {
       for (int d = 0; d < n; ++d) {
         data.jacobian(row + d, d) = w * model.dofs.dofs[d].gain;
@@ -231,7 +241,7 @@ double computeResiduals(const IkModel& model, std::span<const Task> tasks, const
     }
     if (task.kind != TaskKind::Orientation)
       r.position = (task.targetPosition - data.effPosition[t]).norm();
-    if (task.kind != TaskKind::Position)
+    if (task.kind == TaskKind::Orientation || task.kind == TaskKind::Frame)
       r.angle = rotationVector(task.targetOrientation * data.effOrientation[t].conjugate()).norm();
     r.reached = r.position <= options.positionTolerance && r.angle <= options.orientationTolerance;
     total += task.weight * (r.position + r.angle);

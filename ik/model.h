@@ -64,6 +64,9 @@ struct IkData {
     std::vector<Vec3> translation;
   };
   State backup, best;
+  // Centre-of-mass rows: per joint the mass and mass-weighted world point of its subtree.
+  std::vector<double> subtreeMass;
+  std::vector<Vec3> subtreeMoment;
   std::vector<double> levelError, backupLevelError;  // per level: weighted error sum
 };
 

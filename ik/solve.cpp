@@ -95,6 +95,16 @@ std::string validate(const IkModel& model, std::span<const Task> tasks, const Ik
                " takes position tasks only";
       continue;
     }
+    if (task.kind == TaskKind::CenterOfMass) {
+      if (static_cast<int>(task.masses.size()) != n ||
+          static_cast<int>(task.massCentres.size()) != n)
+        return which + ": the mass distribution does not match the humanoid";
+      if (!finite(task.targetPosition)) return which + ": non-finite target position";
+      if (positionOnly)
+        return which + ": method " + std::string(methodName(o.method)) +
+               " takes position tasks only";
+      continue;
+    }
     if (task.effector.joint >= n || task.effector.joint < -1)
       return which + ": no such effector joint";
     if (!finite(task.effector.localPoint)) return which + ": non-finite effector point";
@@ -184,8 +194,12 @@ std::vector<double>& levelErrors(std::span<const Task> tasks, const IkData& data
 
 // Lexicographic, highest priority first: worse when the first level that changed by more than
 // noise got worse.
-bool worse(const std::vector<double>& now, const std::vector<double>& before) {
+// A level whose tasks are all within tolerance now (`reached`, optional) does not count: the
+// second-order drift a lower level's null-space step gives it must not block that level.
+bool worse(const std::vector<double>& now, const std::vector<double>& before,
+           const std::vector<std::uint8_t>* reached = nullptr) {
   for (std::size_t l = 0; l < now.size(); ++l) {
+    if (reached && (*reached)[l]) continue;
     if (now[l] > before[l] + 1e-12) return true;
     if (now[l] < before[l] - 1e-12) return false;
   }
@@ -295,12 +309,16 @@ IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& da
   double stepScale = 1;
   data.levelError.resize(data.levels.size());
   data.backupLevelError.resize(data.levels.size());
+  std::vector<std::uint8_t> levelReached(data.levels.size(), 1);
   int it = 0;
   for (;; ++it) {
     double total = detail::computeResiduals(model, tasks, data, options, result.residuals);
     if (jacobianMethod && it > 0) {
-      if (worse(levelErrors(tasks, data, result.residuals, data.levelError),
-                data.backupLevelError)) {
+      std::fill(levelReached.begin(), levelReached.end(), 1);
+      for (std::size_t t = 0; t < tasks.size(); ++t)
+        if (!result.residuals[t].reached) levelReached[data.taskLevel[t]] = 0;
+      if (worse(levelErrors(tasks, data, result.residuals, data.levelError), data.backupLevelError,
+                &levelReached)) {
         loadState(data.backup, data);
         detail::updateKinematics(model, tasks, data);
         total = detail::computeResiduals(model, tasks, data, options, result.residuals);

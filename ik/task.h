@@ -33,6 +33,8 @@ enum class TaskKind : std::uint8_t {
   Orientation,  // 3 rows: effector frame → targetOrientation
   Frame,        // 6 rows: both
   Posture,      // one row per DOF: every DOF → its value in `posture` (redundancy resolution)
+  // 3 rows: the whole body's centre of mass → targetPosition (ik/center_of_mass.h)
+  CenterOfMass,
 };
 
 struct Task {
@@ -43,6 +45,10 @@ struct Task {
   // Posture: the preferred pose (rotations / translations per humanoid joint).
   std::vector<Quat> postureRotations;
   std::vector<Vec3> postureTranslations;
+  // CenterOfMass: per humanoid joint, its share of the mass (summing to 1) and where that mass
+  // sits in the joint's own coordinates (massDistribution, ik/center_of_mass.h).
+  std::vector<double> masses;
+  std::vector<Vec3> massCentres;
   int priority = 1;   // 1 first; larger numbers are solved in the null space of smaller ones
   double weight = 1;  // scales the task's rows (within a level, and in solvers without levels)
 };

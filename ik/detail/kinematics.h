@@ -48,6 +48,12 @@ void transposeStep(const IkModel& model, IkData& data);
 // Sequential sweeps: apply their changes directly.
 void momentSweep(const IkModel& model, std::span<const Task> tasks, IkData& data, double gain);
 void ccdSweep(const IkModel& model, std::span<const Task> tasks, IkData& data);
+// Centre-of-mass tasks (center_of_mass.cpp): the task's centre of mass at data's kinematics
+// (world), and its 3 rows of data.jacobian / data.error from `row`.
+Vec3 centerOfMassOf(const Task& task, const IkData& data);
+void centerOfMassRows(const IkModel& model, const Task& task, IkData& data, int row,
+                      const SolveOptions& options);
+
 // The moment method's length scale L (largest joint-to-effector distance at the start).
 double momentLength(const IkModel& model, std::span<const Task> tasks, const IkData& data);
 
