@@ -44,13 +44,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (back.diagnostics.hasErrors()) {
       std::fprintf(stderr, "written as %s:\n%s\n", copy.c_str(), written.c_str());
       for (const Diagnostic& d : back.diagnostics.all())
-        if (d.severity == Severity::Error) fail("re-reading what was written gave errors", &d);
+        if (d.severity == Severity::Error) hanim::fuzz::fail("re-reading what was written gave errors", &d);
     }
     std::string why;
     if (!scenesEqual(first.scene, back.scene, &why)) {
       std::fprintf(stderr, "written as %s:\n%s\ndiffers: %s\n", copy.c_str(), written.c_str(),
                    why.c_str());
-      fail("the scene read back differs");
+      hanim::fuzz::fail("the scene read back differs");
     }
   }
   return 0;

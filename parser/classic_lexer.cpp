@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "parser/detail/utf8.h"
+
 namespace hanim::parser {
 namespace {
 
@@ -32,29 +34,6 @@ bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 // Length of the well-formed UTF-8 sequence at s[i] (a byte >= 0x80), or 0 (RFC 3629: no
 // overlong forms, no surrogates, nothing above U+10FFFF).
-std::size_t utf8Length(const char* s, std::size_t i, std::size_t n) {
-  auto at = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
-  const unsigned char c = at(0);
-  std::size_t len;
-  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
-  if (c >= 0xC2 && c <= 0xDF) {
-    len = 2;
-  } else if (c >= 0xE0 && c <= 0xEF) {
-    len = 3;
-    if (c == 0xE0) lo = 0xA0;
-    if (c == 0xED) hi = 0x9F;
-  } else if (c >= 0xF0 && c <= 0xF4) {
-    len = 4;
-    if (c == 0xF0) lo = 0x90;
-    if (c == 0xF4) hi = 0x8F;
-  } else {
-    return 0;
-  }
-  if (i + len > n || at(1) < lo || at(1) > hi) return 0;
-  for (std::size_t k = 2; k < len; ++k)
-    if (at(k) < 0x80 || at(k) > 0xBF) return 0;
-  return len;
-}
 
 }  // namespace
 
@@ -177,7 +156,7 @@ Token ClassicLexer::scan() {
           }
           if (static_cast<unsigned char>(ch) >= 0x80) {
             // Strings are UTF-8 (the header says utf8): kept as written, but say where not.
-            const std::size_t len = utf8Length(s, pos_, n);
+            const std::size_t len = detail::utf8Length(s, pos_, n);
             if (len == 0 && !badUtf8) {
               badUtf8 = true;
               diags_.warning("invalid-utf8", file_, locAt(pos_),

@@ -2,16 +2,38 @@
 // elements placed by containerField.
 #include <string>
 
+#include "parser/detail/utf8.h"
 #include "parser/detail/write_common.h"
 #include "parser/node_table.h"
 
 namespace hanim::parser::detail::writer {
 namespace {
 
+constexpr std::string_view kReplacement = "\xEF\xBF\xBD";  // U+FFFD
+
 // Attribute values are delimited by '. Line breaks and tabs become character references because
-// XML attribute-value normalisation would turn literal ones into spaces.
-void appendEscaped(std::string& out, std::string_view s) {
-  for (char c : s) {
+// XML attribute-value normalisation would turn literal ones into spaces. What XML 1.0 cannot
+// hold at all, even as a reference (malformed UTF-8, C0 controls but tab, LF and CR, U+FFFE and
+// U+FFFF), becomes U+FFFD; returns false when that happened, so the caller can say so.
+bool appendEscaped(std::string& out, std::string_view s) {
+  bool exact = true;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x80) {
+      const std::size_t len = utf8Length(s, i);
+      const bool nonChar = len == 3 && u == 0xEF && static_cast<unsigned char>(s[i + 1]) == 0xBF &&
+                           static_cast<unsigned char>(s[i + 2]) >= 0xBE;
+      if (len == 0 || nonChar) {
+        out += kReplacement;
+        exact = false;
+        if (nonChar) i += 2;
+      } else {
+        out.append(s.substr(i, len));
+        i += len - 1;
+      }
+      continue;
+    }
     switch (c) {
       case '&':
         out += "&amp;";
@@ -35,9 +57,40 @@ void appendEscaped(std::string& out, std::string_view s) {
         out += "&#9;";
         break;
       default:
-        out += c;
+        if (u < 0x20) {
+          out += kReplacement;
+          exact = false;
+        } else {
+          out += c;
+        }
     }
   }
+  return exact;
+}
+
+// `name` as an XML Name: ASCII letters, '_' and ':' anywhere, digits, '-' and '.' after the
+// first character, and well-formed UTF-8 beyond ASCII; anything else becomes '_'. False when
+// something had to change.
+bool appendXmlName(std::string& out, std::string_view name) {
+  bool exact = !name.empty();
+  if (name.empty()) out += '_';
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const auto u = static_cast<unsigned char>(name[i]);
+    if (u >= 0x80) {
+      if (const std::size_t len = utf8Length(name, i); len > 0) {
+        out.append(name.substr(i, len));
+        i += len - 1;
+        continue;
+      }
+    } else if ((u >= 'A' && u <= 'Z') || (u >= 'a' && u <= 'z') || u == '_' || u == ':' ||
+               (i > 0 && ((u >= '0' && u <= '9') || u == '-' || u == '.'))) {
+      out += name[i];
+      continue;
+    }
+    out += '_';
+    exact = false;
+  }
+  return exact;
 }
 
 // MFString attribute syntax: "a" "b", with \" and \\ inside the quotes.
@@ -117,10 +170,18 @@ class XmlWriter {
   }
   void attr(std::string_view name, std::string_view value) {
     out_ += ' ';
-    out_ += name;
+    if (!appendXmlName(out_, name)) cannotExpress("the name '" + std::string(name) + "'");
     out_ += "='";
-    appendEscaped(out_, value);
+    if (!appendEscaped(out_, value))
+      cannotExpress("characters in the value of '" + std::string(name) +
+                    "' (written as U+FFFD)");
     out_ += '\'';
+  }
+  // Where the last node or field being written came from, for the warnings below.
+  SourceLoc where_;
+  void cannotExpress(const std::string& what) {
+    ctx_.warn("xml-cannot-express", where_,
+              "X3D XML cannot hold " + what + ": malformed UTF-8 or a character XML forbids");
   }
 
   void head(int depth) {
@@ -226,6 +287,7 @@ class XmlWriter {
 
   // <field name type accessType [value]> with node values as child elements.
   void fieldDecl(const FieldDecl& f, bool withValue, Scope& scope, int depth) {
+    where_ = f.loc;
     newline(depth);
     out_ += "<field";
     attr("name", f.name);
@@ -274,12 +336,13 @@ class XmlWriter {
   }
   void open(const Node& n, bool proto) {
     out_ += '<';
-    out_ += elementName(n, proto);
+    if (!appendXmlName(out_, elementName(n, proto)))
+      cannotExpress("the node type name '" + n.type + "' (invalid characters became '_')");
     if (proto) attr("name", n.type);
   }
   void close(const Node& n, bool proto) {
     out_ += "</";
-    out_ += elementName(n, proto);
+    appendXmlName(out_, elementName(n, proto));
     out_ += '>';
   }
 
@@ -296,6 +359,7 @@ class XmlWriter {
       return;
     }
     const Node& n = *np;
+    where_ = n.loc;
     bool proto = isProtoInstance(n, scope);
     const std::string& def = ctx_.defs.of(n);
     newline(depth);

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include "parser/read.h"
 #include "parser/write.h"
 #include "tests/support/scene_builder.h"
 
@@ -231,4 +232,26 @@ TEST_CASE("NULL slots and references to IMPORTed nodes are written in both synta
         "  ]\n"
         "}\n"
         "IMPORT I.Box AS Box\n");
+}
+
+// Found by fuzz/fuzz_roundtrip: the classic reader keeps bytes XML cannot hold (it warns
+// "invalid-utf8"), and classic identifiers allow characters XML names do not. The XML writer
+// must still write well-formed XML, and say what it had to change.
+TEST_CASE("the XML writer replaces what XML cannot hold, and warns") {
+  Scene s;
+  s.version = "3.3";
+  NodePtr info = node("WorldInfo");
+  set(info, "title", strs(T::SFString, {"caf\xC3\xA9 \xFF bell\x07 \xEF\xBF\xBE"}));
+  NodePtr odd = node("Odd$Type");
+  set(odd, "f(x)", strs(T::SFString, {"ok"}));
+  s.body.statements = {info, odd};
+  Diagnostics d;
+  const std::string xml = writeScene(s, Encoding::Xml, d);
+  int warnings = 0;
+  for (const Diagnostic& w : d.all()) warnings += w.code == "xml-cannot-express";
+  CHECK(warnings == 3);  // the title, the type name, the field name
+  CHECK(xml.find("caf\xC3\xA9 \xEF\xBF\xBD bell\xEF\xBF\xBD \xEF\xBF\xBD'") != std::string::npos);
+  CHECK(xml.find("<Odd_Type f_x_='ok'/>") != std::string::npos);
+  ReadResult back = readSceneFromMemory(xml, "back.x3d");
+  CHECK_MESSAGE(!back.diagnostics.hasErrors(), xml);
 }

@@ -1,0 +1,180 @@
+// hanim demo (the README's main job): what it writes is checked from the files alone, with our
+// readers and sampler and with X_ITE, against the geometry the demo promises: feet planted
+// while sitting and reaching, the hand on the target, a support foot that does not slide
+// while walking, and a root that moves forward.
+#include <doctest/doctest.h>
+
+#include <array>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "anim/sample.h"
+#include "anim/scene_animation.h"
+#include "hanim/humanoid.h"
+#include "ik/task.h"
+#include "parser/read.h"
+#include "tests/support/paths.h"
+#include "tests/support/run_command.h"
+#include "tests/support/xite_run.h"
+
+using namespace hanim;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct DemoRun {
+  fs::path dir;
+  nlohmann::json report;
+  int exitCode = -1;
+  std::string err;
+};
+
+const DemoRun& demoRun() {
+  static const DemoRun run = [] {
+    DemoRun r;
+    r.dir = fs::temp_directory_path() / "hanim_demo_test";
+    fs::remove_all(r.dir);
+    const auto c = test::runHanim(
+        "demo " + test::shellQuote((test::sourceDir() / "models/course_skeleton.x3d").string()) +
+        " -o " + test::shellQuote(r.dir.string()) + " --json");
+    r.exitCode = c.exitCode;
+    r.err = c.err;
+    r.report = nlohmann::json::parse(c.out, nullptr, false);
+    return r;
+  }();
+  return run;
+}
+
+ik::Effector effector(const Humanoid& h, const char* name) {
+  auto e = ik::findEffector(h, name);
+  REQUIRE_MESSAGE(e, name);
+  return *e;
+}
+
+}  // namespace
+
+TEST_CASE("hanim demo writes demo.x3d, demo.html and the X_ITE files into the folder") {
+  const DemoRun& r = demoRun();
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  REQUIRE(r.report.is_object());
+  CHECK(fs::exists(r.dir / "demo.x3d"));
+  CHECK(fs::exists(r.dir / "demo.html"));
+  CHECK(fs::exists(r.dir / "x_ite" / "x_ite.min.js"));
+  // demo.png too when the CLI was built with the viewer (it says so in "files").
+  for (const auto& f : r.report["files"]) CHECK_MESSAGE(fs::exists(f.get<std::string>()), f);
+  // A second run does not overwrite without --force.
+  const auto again = test::runHanim("demo -o " + test::shellQuote(r.dir.string()));
+  CHECK(again.exitCode == 1);
+  CHECK(again.err.find("--force") != std::string::npos);
+}
+
+TEST_CASE("the demo animation, read back from demo.x3d, keeps its promises") {
+  const DemoRun& r = demoRun();
+  REQUIRE(r.exitCode == 0);
+  parser::ReadResult file = parser::readScene((r.dir / "demo.x3d").string());
+  REQUIRE(file.ok());
+  Result<Humanoid> built = buildHumanoid(file.scene);
+  REQUIRE(built.ok());
+  const Humanoid& h = built.value;
+  Result<std::vector<anim::Clip>> clips = anim::extractClips(file.scene, h);
+  REQUIRE(clips.value.size() == 1);
+  const anim::Clip& clip = clips.value[0];
+  CHECK(clip.timing.loop);
+
+  std::map<std::string, std::pair<double, double>> phase;
+  for (const auto& p : r.report["phases"]) phase[p["name"]] = {p["start"], p["end"]};
+  REQUIRE(phase.count("sit") == 1);
+  REQUIRE(phase.count("walk") == 1);
+
+  const ik::Effector feet[] = {effector(h, "l_talocrural"), effector(h, "r_talocrural"),
+                               effector(h, "l_tarsometatarsal_2"),
+                               effector(h, "r_tarsometatarsal_2")};
+  const ik::Effector root = ik::jointCentre(h, 0);
+  const Pose rest = restPose(h);
+  auto at = [&](double t) {
+    Pose p = rest;
+    anim::sampleClip(h, clip, t, p);
+    return p;
+  };
+
+  // Sitting, reaching and standing up: the feet stay planted, between frames too.
+  const double seatedEnd = phase["stand"].second;
+  double drift = 0;
+  double frameDrift = 0;
+  for (int k = 0; k / 90.0 <= seatedEnd; ++k) {
+    const double t = k / 90.0;
+    for (const ik::Effector& f : feet) {
+      const double d =
+          (ik::effectorPosition(h, at(t), f) - ik::effectorPosition(h, rest, f)).norm();
+      drift = std::max(drift, d);
+      if (k % 3 == 0) frameDrift = std::max(frameDrift, d);  // every third sample is a frame
+    }
+  }
+  MESSAGE("feet moved at most " << frameDrift * 1000 << " mm at frames, " << drift * 1000
+                                << " mm between frames, while sitting and reaching");
+  CHECK(frameDrift < 0.0005);  // IK holds them at every frame...
+  CHECK(drift < 0.005);        // ...and interpolating between frames keeps them close
+
+  // Seated: the root centre is down at the seat height (0.5 m, from 0.824 m standing).
+  const Vec3 seated = ik::effectorPosition(h, at(phase["sit"].second), root);
+  CHECK(seated.y() == doctest::Approx(0.5).epsilon(0.01));
+
+  // The right hand on the target at the end of the reach.
+  const auto& tj = r.report["reach_target"];
+  const Vec3 target(tj[0], tj[1], tj[2]);
+  const Vec3 hand = ik::effectorPosition(h, at(phase["reach"].second), effector(h, "r_wrist"));
+  CHECK((hand - target).norm() < 0.005);
+
+  // Walking: a foot is on the ground when its ankle is low and keeps its height from one frame
+  // to the next for at least three frames. Within each such stretch it must not move
+  // horizontally either (no sliding), and the feet take turns: each has several stretches.
+  const auto [w0, w1] = phase["walk"];
+  std::vector<std::array<Vec3, 2>> ankles;
+  double ground[2] = {1e9, 1e9};
+  for (double t = w0; t <= w1; t += 1.0 / 30) {
+    const Pose p = at(t);
+    ankles.push_back({ik::effectorPosition(h, p, feet[0]), ik::effectorPosition(h, p, feet[1])});
+    for (int f = 0; f < 2; ++f) ground[f] = std::min(ground[f], ankles.back()[f].y());
+  }
+  double slide = 0;
+  int planted[2] = {0, 0};  // frame pairs in which the foot is on the ground
+  for (std::size_t i = 1; i < ankles.size(); ++i)
+    for (int f = 0; f < 2; ++f) {
+      const Vec3& a = ankles[i - 1][f];
+      const Vec3& b = ankles[i][f];
+      const double standing = ik::effectorPosition(h, rest, feet[f]).y();
+      const bool down =
+          a.y() < standing + 0.03 && b.y() < standing + 0.03 && std::fabs(a.y() - b.y()) < 0.0001;
+      if (!down) continue;
+      ++planted[f];
+      slide = std::max(slide, (b - a).norm());
+    }
+  MESSAGE("a planted foot moved at most " << slide * 1000 << " mm per frame; planted frame pairs "
+                                          << planted[0] << " left, " << planted[1] << " right");
+  CHECK(slide < 0.001);
+  // Nothing goes into the floor: the ankles stay above the heel's standing height.
+  CHECK(ground[0] > ik::effectorPosition(h, rest, feet[2]).y());
+  CHECK(ground[1] > ik::effectorPosition(h, rest, feet[3]).y());
+  CHECK(planted[0] >= 10);
+  CHECK(planted[1] >= 10);
+  const double advance =
+      ik::effectorPosition(h, at(w1), root).z() - ik::effectorPosition(h, at(w0), root).z();
+  CHECK(advance > 1.0);
+}
+
+TEST_CASE("X_ITE loads demo.x3d without a message") {
+  const DemoRun& r = demoRun();
+  REQUIRE(r.exitCode == 0);
+  if (!test::haveXite()) {
+    MESSAGE("node or web/xite/node_modules is missing (run scripts/setup-web): skipped");
+    return;
+  }
+  const auto out = test::runXiteInspect({(r.dir / "demo.x3d").string()}, {});
+  REQUIRE(out.size() == 1);
+  CHECK(out[0]["ok"] == true);
+  CHECK(out[0]["errors"].size() == 0);
+  CHECK(out[0]["warnings"].size() == 0);
+  CHECK(out[0]["humanoids"].size() == 1);
+}
