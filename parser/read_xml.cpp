@@ -14,31 +14,6 @@ namespace hanim::parser {
 namespace detail {
 namespace {
 
-struct ErrorSink {
-  Diagnostics* diags;
-  const std::string* file;
-};
-
-void onXmlError(void* data, xmlErrorPtr e) {
-  auto* ctxt = static_cast<xmlParserCtxtPtr>(data);
-  auto* sink = static_cast<ErrorSink*>(ctxt->_private);
-  if (!sink || !e) return;
-  std::string msg = e->message ? e->message : "XML error";
-  while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
-  const char* code = "xml-syntax";
-  if (msg.find("Excessive depth") != std::string::npos) {
-    code = "too-deep";
-    msg = "elements are nested too deeply (libxml2 stops at 256 levels): " + msg;
-  } else if (e->code == XML_ERR_ENTITY_LOOP || msg.find("ntity") != std::string::npos) {
-    if (e->code == XML_ERR_ENTITY_LOOP) code = "entity-loop";
-  }
-  SourceLoc loc{static_cast<std::uint32_t>(e->line > 0 ? e->line : 0),
-                static_cast<std::uint32_t>(e->int2 > 0 ? e->int2 : 0)};
-  Severity s = e->level == XML_ERR_WARNING ? Severity::Warning : Severity::Error;
-  if (s == Severity::Warning) code = "xml-warning";
-  sink->diags->add(s, code, *sink->file, loc, "XML: " + msg);
-}
-
 bool parseVersion(std::string_view v, int& major, int& minor) {
   auto r = std::from_chars(v.data(), v.data() + v.size(), major);
   if (r.ec != std::errc()) return false;
@@ -61,10 +36,10 @@ void XmlReader::warning(const char* code, SourceLoc loc, std::string msg) {
   out_.diagnostics.warning(code, name_, loc, std::move(msg));
 }
 
-SourceLoc XmlReader::locate(const xmlNode* el) {
+SourceLoc XmlReader::locate(const XmlNode* el) {
   std::size_t off = source_.nextStartTag(xmlName(el));
   if (off != XmlSource::npos) return source_.locAt(off);
-  return {static_cast<std::uint32_t>(xmlGetLineNo(el) > 0 ? xmlGetLineNo(el) : 0), 0};
+  return {el->line, 0};
 }
 
 SourceLoc XmlReader::attrLoc(std::string_view attr, SourceLoc elementLoc) const {
@@ -72,45 +47,24 @@ SourceLoc XmlReader::attrLoc(std::string_view attr, SourceLoc elementLoc) const 
   return off != XmlSource::npos ? source_.locAt(off) : elementLoc;
 }
 
-void XmlReader::skipSubtree(const xmlNode* el) {
-  for (const xmlNode* c = el->children; c; c = c->next)
-    if (c->type == XML_ELEMENT_NODE) {
+void XmlReader::skipSubtree(const XmlNode* el) {
+  for (const XmlNode* c = el->children; c; c = c->next)
+    if (c->isElement()) {
       locate(c);
       skipSubtree(c);
     }
 }
 
-std::string_view XmlReader::attrValue(const xmlAttr* a, std::string& buffer) {
-  const xmlNode* c = a->children;
-  if (!c) return {};
-  if (!c->next && c->type == XML_TEXT_NODE && c->content)
-    return reinterpret_cast<const char*>(c->content);
-  // Entity references stay unexpanded: they are written back as "&name;".
-  buffer.clear();
-  for (; c; c = c->next) {
-    if (c->type == XML_TEXT_NODE && c->content) {
-      buffer += reinterpret_cast<const char*>(c->content);
-    } else if (c->type == XML_ENTITY_REF_NODE) {
-      buffer += '&';
-      buffer += xmlName(c);
-      buffer += ';';
-    }
-  }
-  return buffer;
-}
-
-const xmlAttr* XmlReader::findAttr(const xmlNode* el, std::string_view n) const {
-  for (const xmlAttr* a = el->properties; a; a = a->next)
+const XmlAttr* XmlReader::findAttr(const XmlNode* el, std::string_view n) const {
+  for (const XmlAttr* a = el->attrs; a != el->attrs + el->attrCount; ++a)
     if (xmlName(a) == n) return a;
   return nullptr;
 }
 
-std::string XmlReader::attrString(const xmlNode* el, std::string_view n) const {
-  const xmlAttr* a = findAttr(el, n);
+std::string XmlReader::attrString(const XmlNode* el, std::string_view n) const {
+  const XmlAttr* a = findAttr(el, n);
   if (!a) return {};
-  std::string buf;
-  std::string_view v = const_cast<XmlReader*>(this)->attrValue(a, buf);
-  return std::string(v);
+  return std::string(attrValue(a));
 }
 
 bool XmlReader::tooDeep(int depth, SourceLoc loc) {
@@ -123,11 +77,11 @@ bool XmlReader::tooDeep(int depth, SourceLoc loc) {
   return true;
 }
 
-void XmlReader::readDocument(xmlDoc* doc) {
+void XmlReader::readDocument(const XmlTree& tree) {
   Scene& scene = out_.scene;
   scene.encoding = Encoding::Xml;
   scene.sourcePath = name_;
-  const xmlNode* root = xmlDocGetRootElement(doc);
+  const XmlNode* root = tree.root;
   if (!root) {
     error("not-x3d", {1, 1}, "the document has no root element");
     return;
@@ -159,14 +113,14 @@ void XmlReader::readDocument(xmlDoc* doc) {
   scopes_.emplace_back();
   scopes_.back().body = &scene.body;
   bool sawScene = false, reportedMissing = false;
-  for (const xmlNode* c = root->children; c; c = c->next) {
-    if (c->type != XML_ELEMENT_NODE) continue;
+  for (const XmlNode* c = root->children; c; c = c->next) {
+    if (!c->isElement()) continue;
     std::string_view n = xmlName(c);
     if (n == "head") {
       SourceLoc hl = locate(c);
       if (sawScene) warning("misplaced-head", hl, "<head> after <Scene>");
-      for (const xmlNode* h = c->children; h; h = h->next) {
-        if (h->type != XML_ELEMENT_NODE) continue;
+      for (const XmlNode* h = c->children; h; h = h->next) {
+        if (!h->isElement()) continue;
         SourceLoc l = locate(h);
         std::string_view hn = xmlName(h);
         if (hn == "component") {
@@ -190,9 +144,8 @@ void XmlReader::readDocument(xmlDoc* doc) {
         } else if (hn == "meta") {
           Meta m;
           m.loc = l;
-          std::string buf;
-          for (const xmlAttr* a = h->properties; a; a = a->next) {
-            std::string_view an = xmlName(a), av = attrValue(a, buf);
+          for (const XmlAttr* a = h->attrs; a != h->attrs + h->attrCount; ++a) {
+            std::string_view an = xmlName(a), av = attrValue(a);
             if (an == "name")
               m.name = av;
             else if (an == "content")
@@ -261,31 +214,18 @@ ReadResult readXml(std::string_view text, const std::string& name, const ReadOpt
     return result;
   }
 
-  xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
-  if (!ctxt) {
-    result.diagnostics.error("xml-syntax", name, {}, "cannot create an XML parser");
-    return result;
-  }
-  detail::ErrorSink sink{&result.diagnostics, &name};
-  ctxt->_private = &sink;
-  ctxt->sax->serror = detail::onXmlError;
-  ctxt->sax->error = nullptr;
-  ctxt->sax->warning = nullptr;
   // No NOENT (entities are not substituted), no DTDLOAD/DTDATTR (the DOCTYPE's DTD is never
   // fetched), NONET as a second lock, no HUGE (keeps libxml2's depth and amplification limits).
   // No NOBLANKS: the blank text between two CDATA sections keeps them apart (two url entries).
   const int flags = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_COMPACT | XML_PARSE_NOERROR |
                     XML_PARSE_NOWARNING;
-  xmlDocPtr doc =
-      xmlCtxtReadMemory(ctxt, text.data(), static_cast<int>(text.size()), nullptr, nullptr, flags);
-  if (doc) {
+  detail::XmlTree tree(text.size());
+  if (detail::parseXmlTree(text, flags, name, result.diagnostics, tree)) {
     detail::XmlReader reader(text, name, options, result);
-    reader.readDocument(doc);
-    xmlFreeDoc(doc);
+    reader.readDocument(tree);
   } else if (!result.diagnostics.hasErrors()) {
     result.diagnostics.error("xml-syntax", name, {1, 1}, "XML: the document is not well-formed");
   }
-  xmlFreeParserCtxt(ctxt);
   return result;
 }
 

@@ -19,10 +19,9 @@ bool takesCdataUrl(std::string_view type) {
   return type == "Script" || type == "ShaderPart" || type == "ShaderProgram";
 }
 
-bool isBlank(const xmlChar* s) {
-  if (!s) return true;
-  for (; *s; ++s)
-    if (*s != ' ' && *s != '\n' && *s != '\t' && *s != '\r') return false;
+bool isBlank(std::string_view s) {
+  for (char c : s)
+    if (c != ' ' && c != '\n' && c != '\t' && c != '\r') return false;
   return true;
 }
 
@@ -59,7 +58,7 @@ bool XmlReader::parseValue(std::string_view text, FieldType type, FieldValue& ou
   return ok;
 }
 
-bool XmlReader::readNodeElement(const xmlNode* el, int depth, NodePtr& node,
+bool XmlReader::readNodeElement(const XmlNode* el, int depth, NodePtr& node,
                                 std::string& containerField, bool& explicitContainer) {
   std::string_view name = xmlName(el);
   SourceLoc loc = locate(el);
@@ -99,7 +98,7 @@ bool XmlReader::readNodeElement(const xmlNode* el, int depth, NodePtr& node,
   std::string use = attrString(el, "USE");
   if (findAttr(el, "USE")) {
     node = useNode(use, attrLoc("USE", loc));
-    for (const xmlAttr* a = el->properties; a; a = a->next) {
+    for (const XmlAttr* a = el->attrs; a != el->attrs + el->attrCount; ++a) {
       std::string_view an = xmlName(a);
       if (an != "USE" && an != "containerField" && !isHtmlAttr(an)) {
         warning("use-with-fields", attrLoc(an, loc),
@@ -108,8 +107,8 @@ bool XmlReader::readNodeElement(const xmlNode* el, int depth, NodePtr& node,
       }
     }
     bool warned = false;
-    for (const xmlNode* c = el->children; c; c = c->next)
-      if (c->type == XML_ELEMENT_NODE && !warned) {
+    for (const XmlNode* c = el->children; c; c = c->next)
+      if (c->isElement() && !warned) {
         warning("use-with-fields", loc, "child elements of a USE element are ignored");
         warned = true;
       }
@@ -138,20 +137,19 @@ bool XmlReader::readNodeElement(const xmlNode* el, int depth, NodePtr& node,
   return true;
 }
 
-void XmlReader::readFieldAttribute(const xmlAttr* a, Node& node, SourceLoc elLoc) {
-  std::string buf;
+void XmlReader::readFieldAttribute(const XmlAttr* a, Node& node, SourceLoc elLoc) {
   std::string_view an = xmlName(a);
-  std::string_view value = attrValue(a, buf);
+  std::string_view value = attrValue(a);
   SourceLoc loc = attrLoc(an, elLoc);
   Field f;
   f.loc = loc;
-  if (a->ns && a->ns->prefix) {
-    f.name = std::string(reinterpret_cast<const char*>(a->ns->prefix)) + ":" + std::string(an);
+  if (!a->prefix.empty()) {
+    f.name = std::string(a->prefix) + ":" + std::string(an);
   } else {
     f.name.assign(an);
   }
   const FieldInfo* fi = nullptr;
-  if (node.info && !a->ns) {
+  if (node.info && a->prefix.empty()) {
     // X3D 3.x spellings that 4.0 renamed (the node table holds 4.x names).
     std::string_view renamed =
         detail::currentFieldName(node.info->name, an, {false, majorVersion_});
@@ -159,7 +157,7 @@ void XmlReader::readFieldAttribute(const xmlAttr* a, Node& node, SourceLoc elLoc
     if (fi && !renamed.empty()) an = fi->name;
   }
   if (!fi || fi->name != an || isHtmlAttr(an)) {
-    if (node.info && !isHtmlAttr(an) && !a->ns) {
+    if (node.info && !isHtmlAttr(an) && a->prefix.empty()) {
       if (fi) {
         error("not-initializable", loc,
               "cannot give a value to '" + std::string(an) + "' of " + node.type +
@@ -198,7 +196,7 @@ void XmlReader::readFieldAttribute(const xmlAttr* a, Node& node, SourceLoc elLoc
 
 // Xj3D's older form <Coordinate><fieldValue name='point'>0 0 0, ...</fieldValue>: a field of a
 // built-in node given by a child element, its value in `value` or in the text content.
-void XmlReader::readBuiltinFieldValue(const xmlNode* el, Node& node) {
+void XmlReader::readBuiltinFieldValue(const XmlNode* el, Node& node) {
   SourceLoc loc = locate(el);
   std::string name = attrString(el, "name");
   const FieldInfo* fi = node.info->findField(name);
@@ -206,9 +204,8 @@ void XmlReader::readBuiltinFieldValue(const xmlNode* el, Node& node) {
   if (findAttr(el, "value")) {
     text = attrString(el, "value");
   } else {
-    for (const xmlNode* c = el->children; c; c = c->next)
-      if ((c->type == XML_TEXT_NODE || c->type == XML_CDATA_SECTION_NODE) && c->content)
-        text += reinterpret_cast<const char*>(c->content);
+    for (const XmlNode* c = el->children; c; c = c->next)
+      if (c->kind == XmlKind::Text || c->kind == XmlKind::Cdata) text += c->text;
   }
   skipSubtree(el);
   Field f{name, {}, loc};
@@ -222,40 +219,38 @@ void XmlReader::readBuiltinFieldValue(const xmlNode* el, Node& node) {
   node.fields.push_back(std::move(f));
 }
 
-void XmlReader::readNodeContent(const xmlNode* el, Node& node, SourceLoc loc, int depth) {
+void XmlReader::readNodeContent(const XmlNode* el, Node& node, SourceLoc loc, int depth) {
   std::size_t attrCount = 0;
-  for (const xmlAttr* a = el->properties; a; a = a->next) ++attrCount;
+  for (const XmlAttr* a = el->attrs; a != el->attrs + el->attrCount; ++a) ++attrCount;
   node.fields.reserve(attrCount + 1);
-  for (const xmlAttr* a = el->properties; a; a = a->next) {
+  for (const XmlAttr* a = el->attrs; a != el->attrs + el->attrCount; ++a) {
     std::string_view an = xmlName(a);
-    if (isNonFieldAttr(an) && !a->ns) continue;
+    if (isNonFieldAttr(an) && a->prefix.empty()) continue;
     readFieldAttribute(a, node, loc);
   }
   const bool userFields = node.info && hasUserFields(node.type);
   const bool cdataUrl = node.info && takesCdataUrl(node.type);
-  for (const xmlNode* c = el->children; c; c = c->next) {
-    if (c->type == XML_CDATA_SECTION_NODE || c->type == XML_TEXT_NODE) {
-      if (cdataUrl && (c->type == XML_CDATA_SECTION_NODE || !isBlank(c->content))) {
+  for (const XmlNode* c = el->children; c; c = c->next) {
+    if (c->kind == XmlKind::Cdata || c->kind == XmlKind::Text) {
+      if (cdataUrl && (c->kind == XmlKind::Cdata || !isBlank(c->text))) {
         Field* url = node.field("url");
         if (!url) {
           node.fields.push_back({"url", {}, loc});
           url = &node.fields.back();
           url->value.type = FieldType::MFString;
         }
-        if (url->value.type == FieldType::MFString)
-          url->value.strings.emplace_back(reinterpret_cast<const char*>(c->content));
-      } else if (!isBlank(c->content)) {
-        warning("stray-text", {static_cast<std::uint32_t>(xmlGetLineNo(c)), 0},
-                "text content in <" + node.type + "> is ignored");
+        if (url->value.type == FieldType::MFString) url->value.strings.emplace_back(c->text);
+      } else if (!isBlank(c->text)) {
+        warning("stray-text", {c->line, 0}, "text content in <" + node.type + "> is ignored");
       }
       continue;
     }
-    if (c->type == XML_ENTITY_REF_NODE) {
-      warning("entity-reference", {static_cast<std::uint32_t>(xmlGetLineNo(c)), 0},
+    if (c->kind == XmlKind::EntityRef) {
+      warning("entity-reference", {c->line, 0},
               "entity reference &" + std::string(xmlName(c)) + "; is not expanded");
       continue;
     }
-    if (c->type != XML_ELEMENT_NODE) continue;
+    if (!c->isElement()) continue;
     std::string_view cn = xmlName(c);
     if (cn == "IS") {
       readIs(c, node, depth + 1);

@@ -8,14 +8,13 @@
 
 namespace hanim::parser::detail {
 
-void XmlReader::readBody(const xmlNode* parent, Body& body, int depth) {
-  for (const xmlNode* c = parent->children; c; c = c->next) {
-    if (c->type != XML_ELEMENT_NODE) {
-      if ((c->type == XML_TEXT_NODE || c->type == XML_CDATA_SECTION_NODE) && c->content) {
-        for (const xmlChar* p = c->content; *p; ++p)
-          if (*p != ' ' && *p != '\n' && *p != '\t' && *p != '\r') {
-            warning("stray-text", {static_cast<std::uint32_t>(xmlGetLineNo(c)), 0},
-                    "text content is ignored");
+void XmlReader::readBody(const XmlNode* parent, Body& body, int depth) {
+  for (const XmlNode* c = parent->children; c; c = c->next) {
+    if (!c->isElement()) {
+      if (c->kind == XmlKind::Text || c->kind == XmlKind::Cdata) {
+        for (char p : c->text)
+          if (p != ' ' && p != '\n' && p != '\t' && p != '\r') {
+            warning("stray-text", {c->line, 0}, "text content is ignored");
             break;
           }
       }
@@ -35,7 +34,7 @@ void XmlReader::readBody(const xmlNode* parent, Body& body, int depth) {
   }
 }
 
-bool XmlReader::readStatement(const xmlNode* el, int depth) {
+bool XmlReader::readStatement(const XmlNode* el, int depth) {
   std::string_view n = xmlName(el);
   XmlScope& scope = scopes_.back();
   if (n == "ROUTE") {
@@ -80,7 +79,7 @@ bool XmlReader::readStatement(const xmlNode* el, int depth) {
   return false;
 }
 
-void XmlReader::readFieldDecl(const xmlNode* el, SourceLoc loc, FieldDecl& d, bool external,
+void XmlReader::readFieldDecl(const XmlNode* el, SourceLoc loc, FieldDecl& d, bool external,
                               int depth) {
   d.loc = loc;
   d.name = attrString(el, "name");
@@ -96,7 +95,7 @@ void XmlReader::readFieldDecl(const xmlNode* el, SourceLoc loc, FieldDecl& d, bo
     warning("unknown-field-type", attrLoc("type", loc),
             "unknown field type '" + typeName + "' for field '" + d.name + "'");
   }
-  const xmlAttr* acc = findAttr(el, "accessType");
+  const XmlAttr* acc = findAttr(el, "accessType");
   if (!acc) {
     warning("missing-attribute", loc,
             "<field> '" + d.name + "' has no 'accessType'; assuming initializeOnly");
@@ -108,9 +107,8 @@ void XmlReader::readFieldDecl(const xmlNode* el, SourceLoc loc, FieldDecl& d, bo
   }
   const bool mayHaveValue =
       d.access == AccessType::InitializeOnly || d.access == AccessType::InputOutput;
-  if (const xmlAttr* v = findAttr(el, "value")) {
-    std::string buf;
-    std::string_view text = attrValue(v, buf);
+  if (const XmlAttr* v = findAttr(el, "value")) {
+    std::string_view text = attrValue(v);
     SourceLoc vl = attrLoc("value", loc);
     if (external)
       warning("value-ignored", vl, "ExternProtoDeclare fields take no value");
@@ -123,8 +121,8 @@ void XmlReader::readFieldDecl(const xmlNode* el, SourceLoc loc, FieldDecl& d, bo
     d.value.type = d.type;
     d.hasValue = isNodeType(d.type) && mayHaveValue && !external;
   }
-  for (const xmlNode* c = el->children; c; c = c->next) {
-    if (c->type != XML_ELEMENT_NODE) continue;
+  for (const XmlNode* c = el->children; c; c = c->next) {
+    if (!c->isElement()) continue;
     if (readStatement(c, depth + 1)) continue;
     NodePtr child;
     std::string cf;
@@ -145,15 +143,15 @@ void XmlReader::readFieldDecl(const xmlNode* el, SourceLoc loc, FieldDecl& d, bo
   }
 }
 
-void XmlReader::readProtoDeclare(const xmlNode* el, SourceLoc loc, int depth) {
+void XmlReader::readProtoDeclare(const XmlNode* el, SourceLoc loc, int depth) {
   auto p = std::make_shared<ProtoDecl>();
   p->name = attrString(el, "name");
   p->appinfo = attrString(el, "appinfo");
   p->documentation = attrString(el, "documentation");
   p->loc = loc;
   if (p->name.empty()) error("missing-attribute", loc, "<ProtoDeclare> has no 'name'");
-  for (const xmlNode* c = el->children; c; c = c->next) {
-    if (c->type != XML_ELEMENT_NODE) continue;
+  for (const XmlNode* c = el->children; c; c = c->next) {
+    if (!c->isElement()) continue;
     std::string_view cn = xmlName(c);
     SourceLoc cl = locate(c);
     if (cn == "ProtoInterface") {
@@ -176,10 +174,10 @@ void XmlReader::readProtoDeclare(const xmlNode* el, SourceLoc loc, int depth) {
 
 // The <field> children of a ProtoInterface or ExternProtoDeclare, into the PROTO's interface
 // (an EXTERNPROTO's fields carry no values).
-void XmlReader::readInterfaceFields(const xmlNode* parent, const char* where, ProtoDecl& p,
+void XmlReader::readInterfaceFields(const XmlNode* parent, const char* where, ProtoDecl& p,
                                     int depth) {
-  for (const xmlNode* f = parent->children; f; f = f->next) {
-    if (f->type != XML_ELEMENT_NODE) continue;
+  for (const XmlNode* f = parent->children; f; f = f->next) {
+    if (!f->isElement()) continue;
     SourceLoc fl = locate(f);
     if (xmlName(f) != "field") {
       error("unexpected-element", fl,
@@ -193,7 +191,7 @@ void XmlReader::readInterfaceFields(const xmlNode* parent, const char* where, Pr
   }
 }
 
-void XmlReader::readExternProtoDeclare(const xmlNode* el, SourceLoc loc, int depth) {
+void XmlReader::readExternProtoDeclare(const XmlNode* el, SourceLoc loc, int depth) {
   auto p = std::make_shared<ProtoDecl>();
   p->external = true;
   p->name = attrString(el, "name");
@@ -201,10 +199,9 @@ void XmlReader::readExternProtoDeclare(const xmlNode* el, SourceLoc loc, int dep
   p->documentation = attrString(el, "documentation");
   p->loc = loc;
   if (p->name.empty()) error("missing-attribute", loc, "<ExternProtoDeclare> has no 'name'");
-  if (const xmlAttr* u = findAttr(el, "url")) {
-    std::string buf;
+  if (const XmlAttr* u = findAttr(el, "url")) {
     FieldValue v;
-    parseValue(attrValue(u, buf), FieldType::MFString, v, attrLoc("url", loc),
+    parseValue(attrValue(u), FieldType::MFString, v, attrLoc("url", loc),
                "ExternProtoDeclare 'url'");
     p->urls = std::move(v.strings);
   }
@@ -222,7 +219,7 @@ const ProtoDecl* XmlReader::findProto(std::string_view name) const {
   return nullptr;
 }
 
-NodePtr XmlReader::readProtoInstance(const xmlNode* el, SourceLoc loc, int depth) {
+NodePtr XmlReader::readProtoInstance(const XmlNode* el, SourceLoc loc, int depth) {
   std::string name = attrString(el, "name");
   if (findAttr(el, "USE")) {
     NodePtr n = useNode(attrString(el, "USE"), attrLoc("USE", loc));
@@ -243,20 +240,19 @@ NodePtr XmlReader::readProtoInstance(const xmlNode* el, SourceLoc loc, int depth
           name.empty() ? std::string("<ProtoInstance> has no 'name'")
                        : "ProtoInstance of undeclared prototype '" + name + "'");
   }
-  for (const xmlAttr* a = el->properties; a; a = a->next) {
+  for (const XmlAttr* a = el->attrs; a != el->attrs + el->attrCount; ++a) {
     std::string_view an = xmlName(a);
     if (an == "name" || an == "DEF" || an == "containerField") continue;
     if (an != "class" && an != "id" && an != "style")
       warning("unknown-attribute", attrLoc(an, loc),
               "attribute '" + std::string(an) + "' of <ProtoInstance> is kept but not a field");
-    std::string buf;
     Field f{std::string(an), {}, attrLoc(an, loc)};
-    f.value.raw.assign(attrValue(a, buf));
+    f.value.raw.assign(attrValue(a));
     node->fields.push_back(std::move(f));
   }
   open_.push_back(node.get());
-  for (const xmlNode* c = el->children; c; c = c->next) {
-    if (c->type != XML_ELEMENT_NODE) continue;
+  for (const XmlNode* c = el->children; c; c = c->next) {
+    if (!c->isElement()) continue;
     std::string_view cn = xmlName(c);
     if (cn == "fieldValue") {
       SourceLoc fl = locate(c);
@@ -279,7 +275,7 @@ NodePtr XmlReader::readProtoInstance(const xmlNode* el, SourceLoc loc, int depth
   return node;
 }
 
-void XmlReader::readFieldValue(const xmlNode* el, SourceLoc loc, Node& node, int depth) {
+void XmlReader::readFieldValue(const XmlNode* el, SourceLoc loc, Node& node, int depth) {
   Field f;
   f.loc = loc;
   f.name = attrString(el, "name");
@@ -294,14 +290,13 @@ void XmlReader::readFieldValue(const xmlNode* el, SourceLoc loc, Node& node, int
           "cannot give a value to " + std::string(accessTypeName(fd->access)) + " field '" +
               f.name + "' of prototype '" + node.type + "'");
   FieldType type = fd ? fd->type : FieldType::Unknown;
-  if (const xmlAttr* v = findAttr(el, "value")) {
-    std::string buf;
-    parseValue(attrValue(v, buf), type, f.value, attrLoc("value", loc), "fieldValue", f.name);
+  if (const XmlAttr* v = findAttr(el, "value")) {
+    parseValue(attrValue(v), type, f.value, attrLoc("value", loc), "fieldValue", f.name);
   } else {
     f.value.type = type;
   }
-  for (const xmlNode* c = el->children; c; c = c->next) {
-    if (c->type != XML_ELEMENT_NODE) continue;
+  for (const XmlNode* c = el->children; c; c = c->next) {
+    if (!c->isElement()) continue;
     if (readStatement(c, depth + 1)) continue;
     NodePtr child;
     std::string cf;
@@ -323,13 +318,13 @@ void XmlReader::readFieldValue(const xmlNode* el, SourceLoc loc, Node& node, int
   node.fields.push_back(std::move(f));
 }
 
-void XmlReader::readIs(const xmlNode* el, Node& node, int depth) {
+void XmlReader::readIs(const XmlNode* el, Node& node, int depth) {
   SourceLoc loc = locate(el);
   const ProtoDecl* proto = scopes_.back().proto;
   if (!proto) error("is-outside-proto", loc, "<IS> outside a ProtoBody");
   if (tooDeep(depth, loc)) return skipSubtree(el);
-  for (const xmlNode* c = el->children; c; c = c->next) {
-    if (c->type != XML_ELEMENT_NODE) continue;
+  for (const XmlNode* c = el->children; c; c = c->next) {
+    if (!c->isElement()) continue;
     SourceLoc cl = locate(c);
     if (xmlName(c) != "connect") {
       error("unexpected-element", cl,

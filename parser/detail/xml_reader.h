@@ -4,8 +4,6 @@
 // DEF/USE resolution).
 #pragma once
 
-#include <libxml/tree.h>
-
 #include <memory>
 #include <string>
 #include <string_view>
@@ -13,18 +11,15 @@
 #include <vector>
 
 #include "parser/detail/xml_source.h"
+#include "parser/detail/xml_tree.h"
 #include "parser/node_table.h"
 #include "parser/read.h"
 #include "parser/scene.h"
 
 namespace hanim::parser::detail {
 
-inline std::string_view xmlName(const xmlNode* n) {
-  return n->name ? std::string_view(reinterpret_cast<const char*>(n->name)) : std::string_view();
-}
-inline std::string_view xmlName(const xmlAttr* a) {
-  return std::string_view(reinterpret_cast<const char*>(a->name));
-}
+inline std::string_view xmlName(const XmlNode* n) { return n->name; }
+inline std::string_view xmlName(const XmlAttr* a) { return a->name; }
 
 // A DEF/USE naming scope: the scene, or one ProtoBody.
 struct XmlScope {
@@ -48,27 +43,26 @@ class XmlReader {
  public:
   XmlReader(std::string_view text, const std::string& name, const ReadOptions& options,
             ReadResult& out);
-  void readDocument(xmlDoc* doc);
+  void readDocument(const XmlTree& tree);
 
   // --- shared helpers (read_xml.cpp) ---
-  SourceLoc locate(const xmlNode* el);  // finds the element's start tag; call in document order
+  SourceLoc locate(const XmlNode* el);  // finds the element's start tag; call in document order
   SourceLoc attrLoc(std::string_view attr, SourceLoc elementLoc) const;
-  void skipSubtree(const xmlNode* el);  // keeps the source scan in step over ignored elements
+  void skipSubtree(const XmlNode* el);  // keeps the source scan in step over ignored elements
   void error(const char* code, SourceLoc loc, std::string msg);
   void warning(const char* code, SourceLoc loc, std::string msg);
-  // Attribute value without copying when it is a single text node (the usual case).
-  std::string_view attrValue(const xmlAttr* a, std::string& buffer);
-  const xmlAttr* findAttr(const xmlNode* el, std::string_view name) const;
-  std::string attrString(const xmlNode* el, std::string_view name) const;
+  static std::string_view attrValue(const XmlAttr* a) { return a->value; }
+  const XmlAttr* findAttr(const XmlNode* el, std::string_view name) const;
+  std::string attrString(const XmlNode* el, std::string_view name) const;
 
   // --- node elements (xml_nodes.cpp) ---
   // A child element where a node may stand. Returns true and sets `node` (nullptr for NULL)
   // when it is a node; false for statements handled here (ROUTE ...) or errors.
-  bool readNodeElement(const xmlNode* el, int depth, NodePtr& node, std::string& containerField,
+  bool readNodeElement(const XmlNode* el, int depth, NodePtr& node, std::string& containerField,
                        bool& explicitContainer);
-  void readNodeContent(const xmlNode* el, Node& node, SourceLoc loc, int depth);
-  void readBuiltinFieldValue(const xmlNode* el, Node& node);
-  void readFieldAttribute(const xmlAttr* a, Node& node, SourceLoc elLoc);
+  void readNodeContent(const XmlNode* el, Node& node, SourceLoc loc, int depth);
+  void readBuiltinFieldValue(const XmlNode* el, Node& node);
+  void readFieldAttribute(const XmlAttr* a, Node& node, SourceLoc elLoc);
   void addChild(Node& parent, NodePtr child, std::string_view containerField, bool explicitCf,
                 SourceLoc childLoc);
   std::string defaultContainerField(const NodePtr& child) const;
@@ -77,15 +71,15 @@ class XmlReader {
                   std::string_view what, std::string_view what2 = {});
 
   // --- statements (xml_statements.cpp) ---
-  void readBody(const xmlNode* parent, Body& body, int depth);  // Scene / ProtoBody children
-  bool readStatement(const xmlNode* el, int depth);  // ROUTE/IMPORT/EXPORT/Proto*; false if not
-  void readProtoDeclare(const xmlNode* el, SourceLoc loc, int depth);
-  void readExternProtoDeclare(const xmlNode* el, SourceLoc loc, int depth);
-  void readInterfaceFields(const xmlNode* parent, const char* where, ProtoDecl& p, int depth);
-  void readFieldDecl(const xmlNode* el, SourceLoc loc, FieldDecl& decl, bool external, int depth);
-  NodePtr readProtoInstance(const xmlNode* el, SourceLoc loc, int depth);
-  void readFieldValue(const xmlNode* el, SourceLoc loc, Node& node, int depth);
-  void readIs(const xmlNode* el, Node& node, int depth);
+  void readBody(const XmlNode* parent, Body& body, int depth);  // Scene / ProtoBody children
+  bool readStatement(const XmlNode* el, int depth);  // ROUTE/IMPORT/EXPORT/Proto*; false if not
+  void readProtoDeclare(const XmlNode* el, SourceLoc loc, int depth);
+  void readExternProtoDeclare(const XmlNode* el, SourceLoc loc, int depth);
+  void readInterfaceFields(const XmlNode* parent, const char* where, ProtoDecl& p, int depth);
+  void readFieldDecl(const XmlNode* el, SourceLoc loc, FieldDecl& decl, bool external, int depth);
+  NodePtr readProtoInstance(const XmlNode* el, SourceLoc loc, int depth);
+  void readFieldValue(const XmlNode* el, SourceLoc loc, Node& node, int depth);
+  void readIs(const XmlNode* el, Node& node, int depth);
   // DEF / USE: returns the node to fill for a DEF (maybe a forward placeholder), or the used
   // node for USE.
   NodePtr defineNode(const std::string& def, SourceLoc loc);
