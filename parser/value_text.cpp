@@ -1,5 +1,6 @@
 #include "parser/value_text.h"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -11,25 +12,13 @@ namespace hanim::parser {
 namespace {
 
 // XML attribute separators: white space and commas (X3D allows commas between values).
-inline bool isSeparator(char c) {
-  return c == ' ' || c == ',' || c == '\n' || c == '\t' || c == '\r';
-}
+constexpr auto kSeparators = [] {
+  std::array<bool, 256> t{};
+  for (unsigned char c : {' ', ',', '\n', '\t', '\r'}) t[c] = true;
+  return t;
+}();
+inline bool isSeparator(char c) { return kSeparators[static_cast<unsigned char>(c)]; }
 inline bool isSpace(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r'; }
-
-// Walks the tokens of a number list without allocating.
-struct Tokens {
-  std::string_view text;
-  std::size_t pos = 0;
-
-  bool next(std::string_view& tok, std::size_t& at) {
-    while (pos < text.size() && isSeparator(text[pos])) ++pos;
-    if (pos >= text.size()) return false;
-    at = pos;
-    while (pos < text.size() && !isSeparator(text[pos])) ++pos;
-    tok = text.substr(at, pos - at);
-    return true;
-  }
-};
 
 std::string quoted(std::string_view tok) {
   constexpr std::size_t kMax = 40;  // long junk would swamp the message
@@ -91,6 +80,79 @@ bool parseInteger(std::string_view tok, double& v) {
   return true;
 }
 
+// Fast paths for the usual tokens, reading from `p` and stopping at a separator; false when the
+// token needs the general path above (which also gives every message). Both give the same
+// values: a decimal with at most 19 significant digits whose mantissa m fits in 53 bits and
+// whose exponent e is within 22 is m * 10^e or m / 10^-e, one correctly rounded operation on
+// two exact doubles (Clinger's fast path), which is what from_chars returns.
+constexpr double kExactPowersOf10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                       1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                       1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+inline bool isDigit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
+
+inline bool fastDouble(const char*& p, const char* e, double& v) {
+  const char* q = p;
+  bool neg = false;
+  if (q != e && (*q == '-' || *q == '+')) neg = *q++ == '-';
+  std::uint64_t m = 0;
+  int significant = 0, exp10 = 0;
+  bool anyDigit = false;
+  for (; q != e && isDigit(*q); ++q) {
+    anyDigit = true;
+    if (m == 0 && *q == '0') continue;
+    if (++significant > 19) return false;
+    m = m * 10 + static_cast<unsigned>(*q - '0');
+  }
+  if (q != e && *q == '.') {
+    for (++q; q != e && isDigit(*q); ++q) {
+      anyDigit = true;
+      --exp10;
+      if (m == 0 && *q == '0') continue;
+      if (++significant > 19) return false;
+      m = m * 10 + static_cast<unsigned>(*q - '0');
+    }
+  }
+  if (!anyDigit) return false;
+  if (q != e && (*q == 'e' || *q == 'E')) {
+    ++q;
+    bool negExp = false;
+    if (q != e && (*q == '-' || *q == '+')) negExp = *q++ == '-';
+    if (q == e || !isDigit(*q)) return false;
+    int x = 0;
+    for (; q != e && isDigit(*q); ++q)
+      if (x < 100000) x = x * 10 + (*q - '0');
+    exp10 += negExp ? -x : x;
+  }
+  if (q != e && !isSeparator(*q)) return false;
+  double d;
+  if (m == 0) {
+    d = 0;
+  } else if (m <= (std::uint64_t{1} << 53) && exp10 >= -22 && exp10 <= 22) {
+    d = static_cast<double>(m);
+    d = exp10 < 0 ? d / kExactPowersOf10[-exp10] : d * kExactPowersOf10[exp10];
+  } else {
+    return false;
+  }
+  v = neg ? -d : d;
+  p = q;
+  return true;
+}
+
+// Decimal integers of up to 18 digits (hexadecimal and the rest go the general way).
+inline bool fastInteger(const char*& p, const char* e, double& v) {
+  const char* q = p;
+  bool neg = false;
+  if (q != e && (*q == '-' || *q == '+')) neg = *q++ == '-';
+  const char* digits = q;
+  std::uint64_t u = 0;
+  for (; q != e && isDigit(*q); ++q) u = u * 10 + static_cast<unsigned>(*q - '0');
+  if (q == digits || q - digits > 18 || (q != e && !isSeparator(*q))) return false;
+  v = neg ? -static_cast<double>(u) : static_cast<double>(u);
+  p = q;
+  return true;
+}
+
 std::string ordinalCount(double n, std::string_view what) {
   return countText(n) + " " + std::string(what) + (n == 1 ? "" : "s");
 }
@@ -103,13 +165,25 @@ bool parseNumbers(std::string_view text, FieldType type, FieldValue& out,
   // SF values know their size; for lists a typical "0.1234 " token is about 6 bytes.
   out.numbers.reserve(!isMultiple(type) && !isImage ? static_cast<std::size_t>(componentCount(type))
                                                     : text.size() / 6 + 4);
-  Tokens tokens{text};
-  std::string_view tok;
-  std::size_t at = 0;
+  const char* const begin = text.data();
+  const char* const end = begin + text.size();
+  const char* p = begin;
   bool ok = true;
   bool warnedCase = false;
-  while (tokens.next(tok, at)) {
+  for (;;) {
+    while (p != end && isSeparator(*p)) ++p;
+    if (p == end) break;
     double v = 0;
+    if (!isBool && (isInt ? fastInteger(p, end, v) : fastDouble(p, end, v))) {
+      out.numbers.push_back(v);
+      continue;
+    }
+    // The general path, on the whole token.
+    const std::size_t at = static_cast<std::size_t>(p - begin);
+    const char* t = p;
+    while (t != end && !isSeparator(*t)) ++t;
+    const std::string_view tok(p, static_cast<std::size_t>(t - p));
+    p = t;
     if (isBool) {
       if (tok == "true" || tok == "false") {
         v = tok[0] == 't' ? 1 : 0;

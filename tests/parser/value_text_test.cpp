@@ -2,6 +2,13 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
 using namespace hanim::parser;
 
 namespace {
@@ -90,4 +97,88 @@ TEST_CASE("node fields accept only NULL as text; Unknown keeps the raw text") {
   CHECK(std::string(parseIssue("Box", FieldType::SFNode).code) == "bad-node");
   CHECK(parseOk("1, two", FieldType::Unknown).raw == "1, two");
   CHECK(valueFromText("0 1 0", FieldType::SFVec3f).numbers == std::vector<double>{0, 1, 0});
+}
+
+TEST_CASE("every number reads as std::from_chars and strtod read it, fast path or not") {
+  // The reader takes a short cut for common decimals (exact mantissa and power of ten); it
+  // must agree bit for bit with the full conversions on every shape of token, including the
+  // edges of the short cut: 19/20 significant digits, 2^53, exponents 22/23, zeros, signs.
+  std::vector<std::string> tokens = {"0",
+                                     "-0",
+                                     "+0",
+                                     "0.0",
+                                     "-0.0",
+                                     ".5",
+                                     "5.",
+                                     "-.5",
+                                     "+.5",
+                                     "1e0",
+                                     "1E5",
+                                     "1e+5",
+                                     "1e-5",
+                                     "0.1",
+                                     "0.2",
+                                     "0.3",
+                                     "1.7976931348623157e308",
+                                     "2.2250738585072014e-308",
+                                     "4.9e-324",
+                                     "9007199254740992",
+                                     "9007199254740993",
+                                     "9007199254740991.5",
+                                     "1e22",
+                                     "1e23",
+                                     "1e-22",
+                                     "1e-23",
+                                     "123456789012345678",
+                                     "1234567890123456789",
+                                     "12345678901234567890",
+                                     "0.1234567890123456789",
+                                     "0.00000000000000000000000001",
+                                     "00000000000000000000000123.5",
+                                     "3.14159265358979323846",
+                                     "1.000000000000000000000000",
+                                     "-1.5e-7",
+                                     "6.02214076e23",
+                                     "0.000123",
+                                     "100000000000000000000000",
+                                     "7e-10",
+                                     "0.30000000000000004",
+                                     "1e308",
+                                     "0e999"};
+  std::uint64_t state = 0x9E3779B97F4A7C15u;
+  auto next = [&] {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
+  for (int i = 0; i < 20000; ++i) {
+    // Random digits, point and exponent: mostly inside the short cut, many just outside.
+    std::string t;
+    if (next() % 4 == 0) t += '-';
+    int intDigits = static_cast<int>(next() % 12), fracDigits = static_cast<int>(next() % 14);
+    for (int d = 0; d < intDigits; ++d) t += static_cast<char>('0' + next() % 10);
+    if (fracDigits > 0 || intDigits == 0) {
+      t += '.';
+      for (int d = 0; d < std::max(fracDigits, 1); ++d) t += static_cast<char>('0' + next() % 10);
+    }
+    if (next() % 3 == 0) t += "e" + std::to_string(static_cast<int>(next() % 61) - 30);
+    tokens.push_back(t);
+  }
+  std::string list;
+  for (const std::string& t : tokens) list += t + ' ';
+  FieldValue v = parseOk(list, FieldType::MFDouble);
+  REQUIRE(v.numbers.size() == tokens.size());
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const std::string& t = tokens[i];
+    double expected = std::strtod(t.c_str(), nullptr);
+    CAPTURE(t);
+    CHECK(std::memcmp(&v.numbers[i], &expected, sizeof expected) == 0);  // -0 too
+  }
+  // Integers: the short cut stops at 18 digits; hexadecimal goes the long way.
+  FieldValue ints = parseOk("0 -0 7 +7 -123456789012345678 1234567890123456789 0x10 2147483647",
+                            FieldType::MFInt32);
+  CHECK(ints.numbers == std::vector<double>{0, 0, 7, 7, -123456789012345678.0,
+                                            1234567890123456789.0, 16, 2147483647});
+  CHECK(std::signbit(ints.numbers[1]));
 }
