@@ -273,7 +273,7 @@ void XmlReader::readNodeContent(const XmlNode* el, Node& node, SourceLoc loc, in
     bool explicitCf = false;
     if (!readNodeElement(c, depth + 1, child, cf, explicitCf)) continue;
     if (!explicitCf) cf = defaultContainerField(child);
-    addChild(node, std::move(child), cf, explicitCf, source_.locAt(0));
+    addChild(node, std::move(child), cf, explicitCf, {});
   }
 }
 

@@ -81,6 +81,8 @@ std::size_t XmlSource::skipMarkup(std::size_t lt) const {
 
 std::size_t XmlSource::nextStartTag(std::string_view name) {
   attrs_.clear();
+  scanned_ = false;
+  tagNameEnd_ = npos;
   std::size_t p = cursor_;
   const char* b = text_.data();
   while (p < text_.size()) {
@@ -101,7 +103,7 @@ std::size_t XmlSource::nextStartTag(std::string_view name) {
     while (e < text_.size() && !endsName(text_[e])) ++e;
     if (localPart(text_.substr(lt + 1, e - lt - 1)) == name) {
       cursor_ = e;
-      scanAttributes(e);
+      tagNameEnd_ = e;
       return lt;
     }
     p = e;  // an element the tree walk skipped: keep looking
@@ -109,7 +111,7 @@ std::size_t XmlSource::nextStartTag(std::string_view name) {
   return npos;
 }
 
-void XmlSource::scanAttributes(std::size_t p) {
+void XmlSource::scanAttributes(std::size_t p) const {
   const std::size_t n = text_.size();
   while (p < n) {
     while (p < n && isSpace(text_[p])) ++p;
@@ -127,10 +129,11 @@ void XmlSource::scanAttributes(std::size_t p) {
     p = close + 1;
     if (!qname.starts_with("xmlns")) attrs_.push_back({localPart(qname), nameStart});
   }
-  cursor_ = p;
 }
 
 std::size_t XmlSource::attributeOffset(std::string_view name) const {
+  if (!scanned_ && tagNameEnd_ != npos) scanAttributes(tagNameEnd_);
+  scanned_ = true;
   for (const RawAttr& a : attrs_)
     if (a.localName == name) return a.offset;
   return npos;

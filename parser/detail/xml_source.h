@@ -22,11 +22,12 @@ class XmlSource {
   // Line and column (1-based, bytes) of a byte offset.
   SourceLoc locAt(std::size_t offset) const;
 
-  // Moves to the next start tag whose local name is `name` and records its attributes (see
-  // attributeOffset). Returns the offset of its '<', or npos when it cannot be found.
+  // Moves to the next start tag whose local name is `name` (see attributeOffset for its
+  // attributes). Returns the offset of its '<', or npos when it cannot be found.
   std::size_t nextStartTag(std::string_view name);
 
-  // Offset of the name of attribute `name` (local name) of the tag found last, or npos.
+  // Offset of the name of attribute `name` (local name) of the tag found last, or npos. The
+  // attributes are scanned on the first call for a tag (ROUTEs and the like never need them).
   std::size_t attributeOffset(std::string_view name) const;
 
  private:
@@ -34,14 +35,18 @@ class XmlSource {
     std::string_view localName;
     std::size_t offset;
   };
-  void scanAttributes(std::size_t pos);
+  void scanAttributes(std::size_t pos) const;
   std::size_t skipMarkup(std::size_t lt) const;  // past a comment / CDATA / PI / declaration
 
   std::string_view text_;
   std::vector<std::uint32_t> lineStarts_;
   mutable std::size_t lastLine_ = 0;  // index of the line found last: lookups mostly go forward
   std::size_t cursor_ = 0;
-  std::vector<RawAttr> attrs_;  // of the last tag found
+  // The attributes of the last tag found, from tagNameEnd_, once asked for. The scan for the
+  // next tag need not skip them: '<' cannot appear in an attribute value.
+  std::size_t tagNameEnd_ = npos;
+  mutable bool scanned_ = false;
+  mutable std::vector<RawAttr> attrs_;
 };
 
 }  // namespace hanim::parser::detail
