@@ -1,10 +1,12 @@
 #include "parser/value_text.h"
 
 #include <array>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 
 #include "parser/detail/number_range.h"
 
@@ -91,7 +93,7 @@ constexpr double kExactPowersOf10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6, 
 
 inline bool isDigit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
 
-inline bool fastDouble(const char*& p, const char* e, double& v) {
+inline bool fastDoubleScalar(const char*& p, const char* e, double& v) {
   const char* q = p;
   bool neg = false;
   if (q != e && (*q == '-' || *q == '+')) neg = *q++ == '-';
@@ -140,7 +142,7 @@ inline bool fastDouble(const char*& p, const char* e, double& v) {
 }
 
 // Decimal integers of up to 18 digits (hexadecimal and the rest go the general way).
-inline bool fastInteger(const char*& p, const char* e, double& v) {
+inline bool fastIntegerScalar(const char*& p, const char* e, double& v) {
   const char* q = p;
   bool neg = false;
   if (q != e && (*q == '-' || *q == '+')) neg = *q++ == '-';
@@ -149,6 +151,87 @@ inline bool fastInteger(const char*& p, const char* e, double& v) {
   for (; q != e && isDigit(*q); ++q) u = u * 10 + static_cast<unsigned>(*q - '0');
   if (q == digits || q - digits > 18 || (q != e && !isSeparator(*q))) return false;
   v = neg ? -static_cast<double>(u) : static_cast<double>(u);
+  p = q;
+  return true;
+}
+
+// The same for tokens well inside the text, eight bytes at a time: the length of a digit run is
+// found without a loop (whose exit would be mispredicted about once per number, costing as
+// much as the rest of the work). Little-endian only; the scalar versions are the reference.
+inline std::uint64_t load8(const char* p) {
+  std::uint64_t x;
+  std::memcpy(&x, p, sizeof x);
+  return x;
+}
+
+// Number of leading ASCII digits in x (its first byte lowest). A byte outside '0'..'9' gets its
+// high bit set in one of the three terms; the borrows and carries of the whole-word arithmetic
+// only reach bytes after it, which do not matter.
+inline int leadingDigits(std::uint64_t x) {
+  const std::uint64_t nonDigit =
+      (x | (x + 0x4646464646464646u) | (x - 0x3030303030303030u)) & 0x8080808080808080u;
+  return nonDigit ? std::countr_zero(nonDigit) / 8 : 8;
+}
+
+// The value of the first n (1..8) bytes of x, all digits: moved to the top so that the bytes
+// below are leading zeros, then combined pairwise (2, 4, 8 digits).
+inline std::uint64_t digitsValue(std::uint64_t x, int n) {
+  x -= 0x3030303030303030u;
+  x <<= 8 * (8 - n);
+  x = (x * 10 + (x >> 8)) & 0x00FF00FF00FF00FFu;
+  x = (x * 100 + (x >> 16)) & 0x0000FFFF0000FFFFu;
+  return (x * 10000 + (x >> 32)) & 0xFFFFFFFFu;
+}
+
+constexpr bool kSwar = std::endian::native == std::endian::little;
+
+// -d for a non-negative d when `negative` (-0 for 0, as the scalar versions), without a branch.
+inline double withSign(double d, bool negative) {
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(d) |
+                               (static_cast<std::uint64_t>(negative) << 63));
+}
+constexpr std::uint64_t kPowersOf10[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000};
+
+inline bool fastDouble(const char*& p, const char* e, double& v) {
+  // Room for a sign, 7 digits, a point and 8 loaded bytes; exponents and longer runs go the
+  // scalar way.
+  if (!kSwar || e - p < 24) return fastDoubleScalar(p, e, v);
+  const char* q = p;
+  const bool neg = *q == '-';
+  q += neg || *q == '+';  // no branch: signs come irregularly (coordIndex "-1")
+  std::uint64_t x = load8(q);
+  const int n1 = leadingDigits(x);
+  if (n1 == 8) return fastDoubleScalar(p, e, v);
+  std::uint64_t m = n1 ? digitsValue(x, n1) : 0;
+  q += n1;
+  int n2 = 0;
+  if (*q == '.') {
+    x = load8(++q);
+    n2 = leadingDigits(x);
+    if (n2 == 8) return fastDoubleScalar(p, e, v);
+    if (n2) m = m * kPowersOf10[n2] + digitsValue(x, n2);
+    q += n2;
+  }
+  if (n1 + n2 == 0) return false;
+  if (*q == 'e' || *q == 'E') return fastDoubleScalar(p, e, v);
+  if (!isSeparator(*q)) return false;
+  // At most 14 digits (below 2^53) over at most 10^7: exact, as in the scalar version.
+  v = withSign(static_cast<double>(m) / kExactPowersOf10[n2], neg);
+  p = q;
+  return true;
+}
+
+inline bool fastInteger(const char*& p, const char* e, double& v) {
+  if (!kSwar || e - p < 16) return fastIntegerScalar(p, e, v);
+  const char* q = p;
+  const bool neg = *q == '-';
+  q += neg || *q == '+';
+  const std::uint64_t x = load8(q);
+  const int n = leadingDigits(x);
+  if (n == 0 || n == 8) return fastIntegerScalar(p, e, v);
+  q += n;
+  if (!isSeparator(*q)) return false;
+  v = withSign(static_cast<double>(digitsValue(x, n)), neg);
   p = q;
   return true;
 }
@@ -171,6 +254,10 @@ bool parseNumbers(std::string_view text, FieldType type, FieldValue& out,
   bool ok = true;
   bool warnedCase = false;
   for (;;) {
+    if (end - p >= 2) {  // the usual " " or ", " without a loop
+      p += isSeparator(p[0]);
+      p += isSeparator(p[0]);
+    }
     while (p != end && isSeparator(*p)) ++p;
     if (p == end) break;
     double v = 0;

@@ -175,6 +175,23 @@ TEST_CASE("every number reads as std::from_chars and strtod read it, fast path o
     CAPTURE(t);
     CHECK(std::memcmp(&v.numbers[i], &expected, sizeof expected) == 0);  // -0 too
   }
+  // Integers likewise, against strtod of the same digits (exact below 2^53, rounded alike above).
+  std::vector<std::string> intTokens;
+  std::string intList;
+  for (int i = 0; i < 20000; ++i) {
+    std::string t = next() % 5 == 0 ? "-" : next() % 9 == 0 ? "+" : "";
+    const int digits = 1 + static_cast<int>(next() % (next() % 4 == 0 ? 19 : 9));
+    for (int d = 0; d < digits; ++d) t += static_cast<char>('0' + next() % 10);
+    intTokens.push_back(t);
+    intList += t + (next() % 2 ? ", " : " ");
+  }
+  FieldValue parsedInts = parseOk(intList, FieldType::MFInt32);
+  REQUIRE(parsedInts.numbers.size() == intTokens.size());
+  for (std::size_t i = 0; i < intTokens.size(); ++i) {
+    double expected = std::strtod(intTokens[i].c_str(), nullptr);
+    CAPTURE(intTokens[i]);
+    CHECK(std::memcmp(&parsedInts.numbers[i], &expected, sizeof expected) == 0);
+  }
   // Integers: the short cut stops at 18 digits; hexadecimal goes the long way.
   FieldValue ints = parseOk("0 -0 7 +7 -123456789012345678 1234567890123456789 0x10 2147483647",
                             FieldType::MFInt32);
