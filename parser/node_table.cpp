@@ -9,10 +9,19 @@ namespace {
 
 // Generated tables are sorted by name, so lookups are binary searches over constant data:
 // nothing is built at run time, hence nothing to synchronise between threads.
+// The order of string_view's operator<, decided on the first byte when that differs (most steps
+// of a search) without calling memcmp: readers look names up for every element and attribute.
+inline bool nameLess(std::string_view a, std::string_view b) {
+  if (!a.empty() && !b.empty() && a[0] != b[0])
+    return static_cast<unsigned char>(a[0]) < static_cast<unsigned char>(b[0]);
+  return a < b;
+}
+
 template <typename T>
 const T* findByName(std::span<const T> items, std::string_view name) {
-  auto it = std::lower_bound(items.begin(), items.end(), name,
-                             [](const T& item, std::string_view n) { return item.name < n; });
+  auto it =
+      std::lower_bound(items.begin(), items.end(), name,
+                       [](const T& item, std::string_view n) { return nameLess(item.name, n); });
   return it != items.end() && it->name == name ? &*it : nullptr;
 }
 

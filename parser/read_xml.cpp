@@ -56,8 +56,13 @@ void XmlReader::skipSubtree(const XmlNode* el) {
 }
 
 const XmlAttr* XmlReader::findAttr(const XmlNode* el, std::string_view n) const {
-  for (const XmlAttr* a = el->attrs; a != el->attrs + el->attrCount; ++a)
-    if (xmlName(a) == n) return a;
+  // Names are short and mostly differ in length: compared here, without a call to memcmp.
+  for (const XmlAttr* a = el->attrs; a != el->attrs + el->attrCount; ++a) {
+    if (a->name.size() != n.size()) continue;
+    std::size_t i = 0;
+    while (i < n.size() && a->name[i] == n[i]) ++i;
+    if (i == n.size()) return a;
+  }
   return nullptr;
 }
 

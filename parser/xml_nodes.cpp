@@ -66,8 +66,9 @@ bool XmlReader::readNodeElement(const XmlNode* el, int depth, NodePtr& node,
     skipSubtree(el);
     return false;
   }
-  containerField = attrString(el, "containerField");
-  explicitContainer = findAttr(el, "containerField") != nullptr;
+  const XmlAttr* cfAttr = findAttr(el, "containerField");
+  containerField.assign(cfAttr ? cfAttr->value : std::string_view());
+  explicitContainer = cfAttr != nullptr;
   if (name == "NULL") {
     // X_ITE's extension: an explicit empty slot in an MFNode list.
     warning("null-element", loc, "<NULL/> is not an X3D element; read as a NULL node");
@@ -95,9 +96,8 @@ bool XmlReader::readNodeElement(const XmlNode* el, int depth, NodePtr& node,
     info = hanimAlias(name);
     aliased = info != nullptr;
   }
-  std::string use = attrString(el, "USE");
-  if (findAttr(el, "USE")) {
-    node = useNode(use, attrLoc("USE", loc));
+  if (const XmlAttr* useAttr = findAttr(el, "USE")) {
+    node = useNode(std::string(useAttr->value), attrLoc("USE", loc));
     for (const XmlAttr* a = el->attrs; a != el->attrs + el->attrCount; ++a) {
       std::string_view an = xmlName(a);
       if (an != "USE" && an != "containerField" && !isHtmlAttr(an)) {
