@@ -9,6 +9,11 @@
 namespace hanim::parser::detail {
 
 void XmlReader::readBody(const XmlNode* parent, Body& body, int depth) {
+  // One statement per child element at least (ROUTEs inside nodes come on top): growing the
+  // vector would move every statement, ROUTE strings and all, a few times over.
+  std::size_t elements = 0;
+  for (const XmlNode* c = parent->children; c; c = c->next) elements += c->isElement();
+  body.statements.reserve(body.statements.size() + elements);
   for (const XmlNode* c = parent->children; c; c = c->next) {
     if (!c->isElement()) {
       if (c->kind == XmlKind::Text || c->kind == XmlKind::Cdata) {
