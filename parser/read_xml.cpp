@@ -1,7 +1,26 @@
-// readXml: libxml2 parses (no network, no DTD, no entity substitution), then one walk over the
-// tree builds the Scene. Well-formedness errors come from libxml2's structured error handler.
+// readXml, the X3D XML reader. Design, in the order the work happens:
+//
+// 1. libxml2 parses, through its SAX2 interface (parser/xml_tree.cpp), into a light arena tree
+//    (parser/detail/xml_tree.h): elements, attributes, text, CDATA, entity references. libxml2's
+//    own tree is never built: making and freeing it cost more than the parse itself (one malloc
+//    per element, attribute, text and name-space node, ID bookkeeping), which kept the reader
+//    above twice the time of a bare xmlReadMemory. Security is libxml2's, unchanged: no network,
+//    no DTD loading, no entity substitution, its depth and entity amplification limits (the
+//    SAX2 handler keeps libxml2's document/DTD/entity callbacks and calls its depth check).
+//    Well-formedness errors come from libxml2's structured error handler, with its line:column.
+// 2. One walk over that tree, in document order, builds the Scene (xml_nodes.cpp,
+//    xml_statements.cpp). Alongside it XmlSource (parser/detail/xml_source.h) finds each start
+//    tag in the source text, which gives exact line:column for elements and attributes; a
+//    tag's attributes are scanned only when a location is asked for.
+// 3. Attribute text becomes typed values in parser/value_text.cpp: one pass per value, an exact
+//    short cut for ordinary decimals (eight digits at a time inside the text), from_chars and
+//    its messages for everything else.
+// 4. At the end of each scope (scene, ProtoBody) forward USEs, USE cycles and ROUTEs are
+//    checked.
+//
+// bench/read_scene times the whole read against xmlReadMemory on the same bytes;
+// bench/read_once runs one reader for instruction counts (valgrind --tool=callgrind).
 #include <libxml/parser.h>
-#include <libxml/xmlerror.h>
 
 #include <charconv>
 #include <climits>

@@ -1,7 +1,7 @@
-// The X3D XML reader's working state: one walk over the libxml2 tree builds the Scene. Split
-// over read_xml.cpp (document, head, libxml2 glue), xml_nodes.cpp (node elements, fields,
-// containerField) and xml_statements.cpp (PROTOs, ProtoInstance, IS, ROUTE, IMPORT, EXPORT,
-// DEF/USE resolution).
+// The X3D XML reader's working state: one walk over the XmlTree that libxml2's SAX2 events
+// built (see parser/read_xml.cpp for the design) makes the Scene. Split over read_xml.cpp
+// (document, head), xml_nodes.cpp (node elements, fields, containerField) and
+// xml_statements.cpp (PROTOs, ProtoInstance, IS, ROUTE, IMPORT, EXPORT, DEF/USE resolution).
 #pragma once
 
 #include <memory>

@@ -1,5 +1,5 @@
 // Locations in X3D XML source text. libxml2 tells only the line of an element, so the reader
-// walks the source once, in document order, alongside the tree: every start tag is found by a
+// walks the source once, in document order, alongside the XmlTree: every start tag is found by a
 // forward scan from the previous one (comments, CDATA, PIs and the DOCTYPE are skipped), which
 // gives exact line:column for elements and their attributes in linear time.
 #pragma once
