@@ -187,3 +187,36 @@ TEST_CASE("JinLOA4Animated keeps the comma-separated MFString with its escaped p
   });
   CHECK(found);
 }
+
+TEST_CASE("references, white space, CDATA and DTD defaults read as XML says") {
+  // Attribute values: character and predefined references decoded and white space normalised
+  // to spaces (XML 1.0 section 3.3.3); a general entity stays "&name;" (never substituted).
+  auto r = readXmlText(
+      "<?xml version='1.0'?>\n"
+      "<!DOCTYPE X3D [<!ENTITY me 'Jane'>\n<!ATTLIST Transform translation CDATA '1 2 3'>]>\n"
+      "<X3D profile='Full' version='4.0'><Scene>\n"
+      "<WorldInfo title='a &amp; b &#65;&#x42; &lt;c&gt;' info='\"x\ny\" \"&me; &amp;&me;\"'/>\n"
+      "<Transform xml:lang='en' scale='2\n2\t2'/>\n"
+      "<Script><![CDATA[one]]><![CDATA[two]]>\n<![CDATA[three]]></Script>\n"
+      "<Group>&me;</Group>\n"
+      "</Scene></X3D>");
+  INFO(describe(r.diagnostics));
+  CHECK_FALSE(r.diagnostics.hasErrors());
+  auto roots = r.scene.rootNodes();
+  REQUIRE(roots.size() == 4);
+  CHECK(roots[0]->field("title")->value.strings == std::vector<std::string>{"a & b AB <c>"});
+  CHECK(roots[0]->field("info")->value.strings == std::vector<std::string>{"x y", "&me; &&me;"});
+  // The DTD's default translation is not added (no DTD attribute defaulting); a prefixed
+  // attribute is kept as written, not checked against the node's fields.
+  const Node& t = *roots[1];
+  CHECK(t.field("translation") == nullptr);
+  CHECK(t.field("scale")->value.numbers == std::vector<double>{2, 2, 2});
+  REQUIRE(t.field("xml:lang") != nullptr);
+  CHECK(t.field("xml:lang")->value.raw == "en");
+  // Adjacent CDATA sections are one run of text; white space between them separates entries.
+  CHECK(roots[2]->field("url")->value.strings == std::vector<std::string>{"onetwo", "three"});
+  const Diagnostic* e = r.diagnostics.find("entity-reference");
+  REQUIRE(e != nullptr);
+  CHECK(e->message.find("&me;") != std::string::npos);
+  CHECK(e->loc.line == 11);  // the <Group> line (values above span two lines each)
+}
