@@ -1,0 +1,187 @@
+#include "anim/detail/json_locations.h"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <unordered_set>
+
+namespace hanim::anim::detail {
+namespace json_locations_detail {
+
+struct Frame {
+  bool object;
+  std::string pointer;
+  std::size_t index = 0;
+  std::unordered_set<std::string> keys;
+};
+
+class Scanner {
+ public:
+  explicit Scanner(std::string_view t) : text_(t) {
+    if (text_.starts_with("\xEF\xBB\xBF")) pos_ = 3;
+  }
+
+  void skipBlanks() {
+    while (pos_ < text_.size()) {
+      const char c = text_[pos_];
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+        ++pos_;
+      } else if (c == '/' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '/') {
+        while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+      } else if (c == '/' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '*') {
+        const std::size_t end = text_.find("*/", pos_ + 2);
+        pos_ = end == std::string_view::npos ? text_.size() : end + 2;
+      } else {
+        return;
+      }
+    }
+  }
+  // Past a string starting at pos_ (a quote); false when unterminated.
+  bool skipString() {
+    ++pos_;
+    while (pos_ < text_.size()) {
+      const char c = text_[pos_++];
+      if (c == '\\')
+        ++pos_;
+      else if (c == '"')
+        return pos_ <= text_.size();
+    }
+    return false;
+  }
+  void skipLiteral() {
+    while (pos_ < text_.size()) {
+      const char c = text_[pos_];
+      if (c == ',' || c == ']' || c == '}' || c == ' ' || c == '\t' || c == '\n' || c == '\r' ||
+          c == '/')
+        return;
+      ++pos_;
+    }
+  }
+  bool more() const { return pos_ < text_.size(); }
+  char peek() const { return text_[pos_]; }
+  std::size_t pos() const { return pos_; }
+  void advance() { ++pos_; }
+  std::string_view slice(std::size_t from) const { return text_.substr(from, pos_ - from); }
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace json_locations_detail
+
+using json_locations_detail::Frame;
+using json_locations_detail::Scanner;
+
+std::string JsonLocations::child(const std::string& pointer, std::string_view token) {
+  std::string out = pointer + "/";
+  for (char c : token) {
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
+  }
+  return out;
+}
+
+std::string JsonLocations::child(const std::string& pointer, std::size_t index) {
+  return pointer + "/" + std::to_string(index);
+}
+
+JsonLocations::JsonLocations(std::string_view text) {
+  lineStarts_.push_back(0);
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') lineStarts_.push_back(i + 1);
+
+  Scanner s(text);
+  std::vector<Frame> stack;
+  std::string next;  // pointer of the value expected next
+  bool expectValue = true;
+  // Reads `"key" :` inside the object on top of the stack; false on malformed text.
+  auto readKey = [&]() {
+    s.skipBlanks();
+    if (!s.more() || s.peek() != '"') return false;
+    const std::size_t start = s.pos();
+    if (!s.skipString()) return false;
+    const nlohmann::json k = nlohmann::json::parse(s.slice(start), nullptr, false);
+    if (!k.is_string()) return false;
+    Frame& f = stack.back();
+    const std::string name = k.get<std::string>();
+    next = child(f.pointer, name);
+    if (!f.keys.insert(name).second) duplicates_.push_back({next, at(start)});
+    keys_[next] = start;
+    s.skipBlanks();
+    if (!s.more() || s.peek() != ':') return false;
+    s.advance();
+    return true;
+  };
+  while (true) {
+    s.skipBlanks();
+    if (!s.more()) break;
+    if (expectValue) {
+      values_[next] = s.pos();
+      const char c = s.peek();
+      if (c == '{' || c == '[') {
+        stack.push_back({c == '{', next, 0, {}});
+        s.advance();
+        s.skipBlanks();
+        if (s.more() && s.peek() == (c == '{' ? '}' : ']')) {
+          s.advance();
+          stack.pop_back();
+          expectValue = false;
+        } else if (c == '{') {
+          if (!readKey()) break;
+        } else {
+          next = child(stack.back().pointer, std::size_t{0});
+        }
+        continue;
+      }
+      if (c == '"') {
+        if (!s.skipString()) break;
+      } else {
+        const std::size_t before = s.pos();
+        s.skipLiteral();
+        if (s.pos() == before) break;
+      }
+      expectValue = false;
+      continue;
+    }
+    if (stack.empty()) break;
+    const char c = s.peek();
+    s.advance();
+    Frame& f = stack.back();
+    if (c == ',') {
+      ++f.index;
+      if (f.object) {
+        if (!readKey()) break;
+      } else {
+        next = child(f.pointer, f.index);
+      }
+      expectValue = true;
+    } else if (c == '}' || c == ']') {
+      stack.pop_back();
+    } else {
+      break;
+    }
+  }
+}
+
+parser::SourceLoc JsonLocations::at(std::size_t offset) const {
+  const auto it = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset);
+  const std::size_t line = static_cast<std::size_t>(it - lineStarts_.begin());  // ≥ 1
+  return {static_cast<std::uint32_t>(line),
+          static_cast<std::uint32_t>(offset - lineStarts_[line - 1] + 1)};
+}
+
+parser::SourceLoc JsonLocations::value(const std::string& pointer) const {
+  const auto it = values_.find(pointer);
+  return it == values_.end() ? parser::SourceLoc{1, 1} : at(it->second);
+}
+
+parser::SourceLoc JsonLocations::key(const std::string& pointer) const {
+  const auto it = keys_.find(pointer);
+  return it == keys_.end() ? value(pointer) : at(it->second);
+}
+
+}  // namespace hanim::anim::detail
