@@ -11,6 +11,7 @@
 #include <map>
 #include <numbers>
 
+#include "anim/key_file.h"
 #include "anim/sample.h"
 #include "anim/scene_animation.h"
 #include "anim_read.h"
@@ -424,10 +425,17 @@ HAnimHumanoid { name "h"
       bool native;  // native HAnim nodes: X_ITE reports joint positions
     };
     std::vector<Out> outs;
-    auto write = [&](const char* model, parser::Encoding enc, bool motion, const char* name) {
+    // `keys`: the clip from a bundled key file instead of waveClip.
+    auto write = [&](const char* model, parser::Encoding enc, bool motion, const char* name,
+                     const char* keys = nullptr) {
       Model m = loadModel(model);
       parser::Diagnostics d;
-      const Clip clip = waveClip(m.h);
+      Clip clip = waveClip(m.h);
+      if (keys) {
+        Result<Clip> k = readKeyFile((test::sourceDir() / keys).string(), m.h);
+        REQUIRE(k.diagnostics.empty());
+        clip = k.value;
+      }
       if (motion)
         addMotionToHumanoid(m.scene, m.h, clipToMotion(clip, m.h, {0.1}, d), d);
       else
@@ -443,6 +451,14 @@ HAnimHumanoid { name "h"
     write("models/course_skeleton.x3d", parser::Encoding::Xml, false, "course_interp.x3d");
     write("models/course_skeleton.wrl", parser::Encoding::Vrml97, false, "course_interp.wrl");
     write("models/course_skeleton.wrl", parser::Encoding::Xml, false, "course_proto.x3d");
+    write("models/course_skeleton.wrl", parser::Encoding::Xml, false, "course_wave.x3d",
+          "models/course_wave.keys.json");
+    write("models/course_skeleton.x3d", parser::Encoding::Xml, false, "course_wave_native.x3d",
+          "models/course_wave.keys.json");
+    write("models/loa1_humanoid.x3d", parser::Encoding::Xml, false, "walk_interp.x3d",
+          "models/loa1_walk.keys.json");
+    write("models/loa1_humanoid.x3d", parser::Encoding::Xml, true, "walk_motion.x3d",
+          "models/loa1_walk.keys.json");
     std::vector<std::string> files;
     for (const Out& o : outs) files.push_back(o.path.string());
     const std::vector<nlohmann::json> xite = test::runXiteInspect(files, times);
