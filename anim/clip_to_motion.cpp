@@ -120,8 +120,17 @@ HAnimMotion clipToMotion(const Clip& clip, const Humanoid& h, const MotionSampli
   const double duration = clip.timing.cycleInterval;
   const double step = sampling.frameDuration > 0 ? sampling.frameDuration : 1.0 / 30.0;
   std::size_t frames = 2;
-  if (duration > 0 && std::isfinite(duration))
-    frames = std::max<std::size_t>(2, static_cast<std::size_t>(std::llround(duration / step)) + 1);
+  const double maxFrames = static_cast<double>(std::max<std::size_t>(2, sampling.maxFrames));
+  if (duration > 0 && std::isfinite(duration)) {
+    const double wanted = std::round(duration / step) + 1;
+    if (wanted > maxFrames)
+      diags.warning("motion-write-frames", file, clip.loc,
+                    "clip '" + clip.name + "': " + std::to_string(duration) + " s at " +
+                        std::to_string(step) + " s per frame is more than " +
+                        std::to_string(static_cast<std::size_t>(maxFrames)) +
+                        " frames; that many are written");
+    frames = static_cast<std::size_t>(std::clamp(wanted, 2.0, maxFrames));
+  }
   m.frameDuration = duration > 0 ? duration / static_cast<double>(frames - 1) : step;
   m.endFrame = static_cast<int>(frames - 1);
 

@@ -72,6 +72,9 @@ struct MotionSampling {
   // + 1 (at least 2) and the frame duration is then adjusted so that the motion lasts exactly
   // the clip's cycleInterval.
   double frameDuration = 1.0 / 30.0;
+  // At most this many frames (warning "motion-write-frames"; the frames are then spread over
+  // the whole duration).
+  std::size_t maxFrames = 1000 * 1000;
 };
 
 // The clip as an HAnimMotion: name and DEF from the clip (DEF made a valid identifier; not

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Seeds the fuzz corpora: make_corpus.sh OUT_DIR fills OUT_DIR/fuzz_classic, fuzz_xml and fuzz_bvh
+# Seeds the fuzz corpora: make_corpus.sh OUT_DIR fills OUT_DIR/fuzz_classic, fuzz_xml, fuzz_bvh
+# and fuzz_keys
 # with every model, conformance file and earlier crash input. Files are sorted by content, not
 # name (gzip is unpacked first; `#` → classic, `<` → XML, HIERARCHY → BVH), and named by hash,
 # so running it again adds only what is new.
@@ -8,7 +9,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 out="${1:?usage: make_corpus.sh OUT_DIR}"
 shared="${HANIM_SHARED_DIR:-$root/../shared}"
 [ -d "$shared" ] || shared=/work/shared
-mkdir -p "$out"/fuzz_classic "$out"/fuzz_xml "$out"/fuzz_bvh
+mkdir -p "$out"/fuzz_classic "$out"/fuzz_xml "$out"/fuzz_bvh "$out"/fuzz_keys
 tmp="$(mktemp)"
 trap 'rm -f "$tmp"' EXIT
 
@@ -43,14 +44,18 @@ done < <(find "$root/models" "$shared/models/external" "$shared/conformance" \
               \( -name '*.wrl' -o -name '*.wrz' -o -name '*.x3dv' -o -name '*.x3dvz' \
                  -o -name '*.x3d' -o -name '*.x3dz' -o -name '*.xml' -o -name '*.bvh' \
                  -o -name '*.gz' \) -print0 2>/dev/null)
+# Key files: the bundled examples and fuzz/seeds/fuzz_keys (JSON is not sorted by content).
+while IFS= read -r -d '' f; do
+  add "$f" fuzz_keys
+done < <(find "$root/models" "$root/fuzz/seeds/fuzz_keys" -type f -name '*.json' -print0 2>/dev/null)
 # Earlier crash inputs go back to their own target, whatever they look like.
-for t in fuzz_classic fuzz_xml fuzz_bvh; do
+for t in fuzz_classic fuzz_xml fuzz_bvh fuzz_keys; do
   if [ -d "$root/fuzz/regressions/$t" ]; then
     while IFS= read -r -d '' f; do add "$f" "$t"; done \
       < <(find "$root/fuzz/regressions/$t" -type f ! -name '*.md' -print0)
   fi
 done
-for t in fuzz_classic fuzz_xml fuzz_bvh; do
+for t in fuzz_classic fuzz_xml fuzz_bvh fuzz_keys; do
   echo "$t: $(find "$out/$t" -type f | wc -l) seeds"
 done
 echo "($added new)"
