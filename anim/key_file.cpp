@@ -381,6 +381,19 @@ Result<Clip> parseKeyFile(std::string_view text, const std::string& name, const 
     r.diagnostics.error("keys-json", name, locs.at(tokenStart(text, e.byte, what)),
                         "invalid JSON: " + what);
     return r;
+  } catch (const json::exception& e) {
+    // A number too large for a double ("number overflow parsing '1e400'"): no offset given, so
+    // the number is found again in the text.
+    std::string what = e.what();
+    if (std::size_t p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    std::size_t at = 0;
+    if (const std::size_t q = what.find('\''); q != std::string::npos) {
+      const std::size_t q2 = what.find('\'', q + 1);
+      if (q2 != std::string::npos && q2 > q + 1)
+        if (const std::size_t f = text.find(what.substr(q + 1, q2 - q - 1)); f != text.npos) at = f;
+    }
+    r.diagnostics.error("keys-json", name, locs.at(at), "invalid JSON: " + what);
+    return r;
   }
   for (const JsonLocations::Duplicate& d : locs.duplicates())
     r.diagnostics.warning("keys-duplicate-key", name, d.loc,

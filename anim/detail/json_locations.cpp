@@ -7,8 +7,13 @@
 namespace hanim::anim::detail {
 namespace json_locations_detail {
 
+// Deeper values are not recorded: key files are a few levels deep, and pointers to deep values
+// would cost depth² bytes on hostile input.
+constexpr std::size_t kMaxDepth = 32;
+
 struct Frame {
   bool object;
+  bool recorded;  // within kMaxDepth
   std::string pointer;
   std::size_t index = 0;
   std::unordered_set<std::string> keys;
@@ -70,6 +75,7 @@ class Scanner {
 }  // namespace json_locations_detail
 
 using json_locations_detail::Frame;
+using json_locations_detail::kMaxDepth;
 using json_locations_detail::Scanner;
 
 std::string JsonLocations::child(const std::string& pointer, std::string_view token) {
@@ -107,10 +113,12 @@ JsonLocations::JsonLocations(std::string_view text) {
     const nlohmann::json k = nlohmann::json::parse(s.slice(start), nullptr, false);
     if (!k.is_string()) return false;
     Frame& f = stack.back();
-    const std::string name = k.get<std::string>();
-    next = child(f.pointer, name);
-    if (!f.keys.insert(name).second) duplicates_.push_back({next, at(start)});
-    keys_[next] = start;
+    if (f.recorded) {
+      const std::string name = k.get<std::string>();
+      next = child(f.pointer, name);
+      if (!f.keys.insert(name).second) duplicates_.push_back({next, at(start)});
+      keys_[next] = start;
+    }
     s.skipBlanks();
     if (!s.more() || s.peek() != ':') return false;
     s.advance();
@@ -120,10 +128,12 @@ JsonLocations::JsonLocations(std::string_view text) {
     s.skipBlanks();
     if (!s.more()) break;
     if (expectValue) {
-      values_[next] = s.pos();
+      const bool record = stack.empty() || stack.back().recorded;
+      if (record) values_[next] = s.pos();
       const char c = s.peek();
       if (c == '{' || c == '[') {
-        stack.push_back({c == '{', next, 0, {}});
+        stack.push_back(
+            {c == '{', record && stack.size() < kMaxDepth, record ? next : std::string(), 0, {}});
         s.advance();
         s.skipBlanks();
         if (s.more() && s.peek() == (c == '{' ? '}' : ']')) {
@@ -132,7 +142,7 @@ JsonLocations::JsonLocations(std::string_view text) {
           expectValue = false;
         } else if (c == '{') {
           if (!readKey()) break;
-        } else {
+        } else if (stack.back().recorded) {
           next = child(stack.back().pointer, std::size_t{0});
         }
         continue;
@@ -155,7 +165,7 @@ JsonLocations::JsonLocations(std::string_view text) {
       ++f.index;
       if (f.object) {
         if (!readKey()) break;
-      } else {
+      } else if (f.recorded) {
         next = child(f.pointer, f.index);
       }
       expectValue = true;

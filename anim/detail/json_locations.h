@@ -1,7 +1,8 @@
 // Where each value and object key of a JSON text starts, by JSON pointer (RFC 6901:
 // "/joints/EPAULE D./1/P"), since nlohmann_json keeps no positions. Run it on text that
 // nlohmann_json has accepted (comments allowed); on anything else it stops early without reading
-// out of bounds. Iterative: nesting depth costs heap, not stack.
+// out of bounds. Iterative: nesting depth costs heap, not stack; values nested more than 32
+// levels deep are not recorded (their lookups give {1, 1}).
 #pragma once
 
 #include <string>

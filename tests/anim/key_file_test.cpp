@@ -259,6 +259,7 @@ HAnimHumanoid { name "h" skeleton HAnimJoint { name "humanoid_root"
         {"{\"duration\": 12x}", 1, 14},
         {"{\"joints\": [1, 2", 1, 17},  // end of input
         {"", 1, 1},
+        {"{\"duration\":\n  1e400}", 2, 3},  // too large for a double
     };
     for (const Case& c : cases) {
       INFO(c.text);
@@ -315,9 +316,18 @@ HAnimHumanoid { name "h" skeleton HAnimJoint { name "humanoid_root"
     CHECK(l.key("/n").column == 2);
     CHECK(l.value("/n").column == 7);
     CHECK(l.duplicates().empty());
-    std::string deep(100000, '[');  // no recursion: no stack overflow
+    // No recursion (no stack overflow) and no pointers past 32 levels (no depth² memory).
+    const std::string deep = std::string(100000, '[') + std::string(100000, ']');
     anim::detail::JsonLocations d(deep);
     CHECK(d.value("").column == 1);
+    CHECK(d.value("/0/0").column == 3);
+    std::string p31, p40;
+    for (int i = 0; i < 31; ++i) p31 += "/0";
+    for (int i = 0; i < 40; ++i) p40 += "/0";
+    CHECK(d.value(p31).column == 32);
+    CHECK(d.value(p40).column == 1);  // not recorded
+    Result<Clip> r = parseKeyFile(deep, "deep.json", loa1());
+    CHECK(r.diagnostics.find("keys-format"));
   }
 
 }  // TEST_SUITE
