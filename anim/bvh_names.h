@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "anim/bvh.h"
+#include "parser/diagnostic.h"
 
 namespace hanim::anim {
 
@@ -43,5 +44,37 @@ bool bvhJointIsKnown(std::string_view bvhName, BvhNaming naming);
 
 // One H-Anim name per joint of the motion ("" where there is none), with the family guessed.
 std::vector<std::string> hanimJointsForBvh(const BvhMotion& m);
+
+// A user's table (`hanim import-bvh --map FILE`): entries are looked up before the built-in
+// table, with the same comparison (letter case ignored, namespace prefix stripped). An empty
+// H-Anim name says the joint has no counterpart. Names the user table does not list fall back
+// to the built-in table.
+struct BvhNameMap {
+  std::vector<std::string> bvh, hanim;
+  // The H-Anim name for a BVH joint, or nullptr when the table does not list it.
+  const std::string* find(std::string_view bvhName) const;
+};
+
+// Reads a table in either form:
+//   JSON: {"LeftUpLeg": "l_hip", "LHipJoint": "", …} (null also means no counterpart);
+//   text: one `BVHNAME HANIMNAME` pair a line, `-` for no counterpart, `#` starts a comment,
+//         a BVH name with spaces in double quotes.
+// The form is chosen by the first non-blank character (`{` = JSON). Errors with line:column:
+// bvh-map-syntax, bvh-map-value; warning bvh-map-duplicate (the later entry wins).
+struct BvhNameMapResult {
+  BvhNameMap map;
+  parser::Diagnostics diagnostics;
+  bool ok() const { return !diagnostics.hasErrors(); }
+};
+BvhNameMapResult readBvhNameMap(std::string_view text, const std::string& file);
+BvhNameMapResult readBvhNameMapFile(const std::string& path);
+
+// hanimJointsForBvh with the user table first; a name used twice keeps only its first joint
+// (later ones get "", so one H-Anim joint is driven by one BVH joint).
+std::vector<std::string> hanimJointsForBvh(const BvhMotion& m, const BvhNameMap* user);
+
+// The table hanimJointsForBvh(m, user) applies, as text readBvhNameMap accepts (one line per
+// joint of the motion, `-` for none), for users to edit and pass back with --map.
+std::string bvhNameMapText(const BvhMotion& m, const BvhNameMap* user);
 
 }  // namespace hanim::anim
