@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "anim/bvh_names.h"
+#include "hanim/standard_names.h"
 #include "parser/node_table.h"
 
 namespace hanim::anim {
@@ -190,8 +191,14 @@ BvhSkeleton buildBvhSkeleton(const BvhMotion& m, const std::vector<std::string>&
   // Segments with bone geometry, then End Sites as sites, inside the joint's segment.
   auto segmentOf = [&](std::size_t j) -> parser::Node& {
     if (!segments[j]) {
-      segments[j] = makeNode("HAnimSegment", prefix + out.jointNames[j] + "_segment");
-      setString(*segments[j], "name", out.jointNames[j] + "_segment");
+      // The standard segment of a standard joint (l_hip → l_thigh), else <joint>_segment.
+      const StandardJoint* sj = findStandardJoint(out.jointNames[j]);
+      std::string name =
+          sj ? std::string(standardSegments()[sj->segment].name) : out.jointNames[j] + "_segment";
+      for (int i = 2; !used.insert(name).second; ++i)
+        name = out.jointNames[j] + "_segment_" + std::to_string(i);
+      segments[j] = makeNode("HAnimSegment", prefix + name);
+      setString(*segments[j], "name", name);
       addChild(*joints[j], "children", segments[j]);
     }
     return *segments[j];

@@ -11,7 +11,8 @@
 // list and values, positions scaled, rotations in degrees as written.
 //
 // Each joint gets an HAnimSegment with one thin cylinder per bone (to each child joint and End
-// Site) so that the result can be looked at; each End Site becomes an HAnimSite `<joint>_tip`.
+// Site) so that the result can be looked at (named after the standard segment of a standard
+// joint); each End Site becomes an HAnimSite `<joint>_tip`.
 #pragma once
 
 #include <optional>
