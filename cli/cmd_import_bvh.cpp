@@ -223,8 +223,8 @@ int run(const Opts& o) {
   } else {
     printDiagnostics(diags);
     if (written && o.out.path != "-")
-      std::cerr << o.out.path << ": " << m.frameCount << " frames (" << m.frameCount * m.frameTime
-                << " s) as " << (asMotion ? "HAnimMotion" : "interpolators") << "\n";
+      std::cerr << o.out.path << ": " << m.frameCount << " frames (" << m.duration() << " s) as "
+                << (asMotion ? "HAnimMotion" : "interpolators") << "\n";
   }
   return written && !diags.hasErrors() ? kExitOk : kExitErrors;
 }
