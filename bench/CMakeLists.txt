@@ -22,3 +22,9 @@ add_executable(fk_skin fk_skin.cpp)
 target_link_libraries(fk_skin PRIVATE hanim::core benchmark::benchmark)
 target_include_directories(fk_skin PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fk_skin PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# bench/import_bvh: importing the 524-frame CMU walk onto the LOA 1 model (read + retarget +
+# output scene), and its parts.
+add_executable(import_bvh import_bvh.cpp)
+target_link_libraries(import_bvh PRIVATE hanim::core benchmark::benchmark)
+target_include_directories(import_bvh PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(import_bvh PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
