@@ -3,6 +3,8 @@
 // Motion capture to H-Anim: without --onto, an H-Anim skeleton made from the BVH hierarchy
 // with the frames as its HAnimMotion (anim/bvh_skeleton.h); with --onto, the motion retargeted
 // onto that humanoid (anim/bvh_retarget.h) and added to its file. docs/bvh.md tells more.
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 
@@ -103,7 +105,7 @@ int run(const Opts& o) {
       !o.name.empty() ? o.name : std::filesystem::path(o.file).stem().string();
 
   const bool showProgress =
-      o.progress || (stderrIsTerminal() && !o.json && m.frameCount >= kLongClipFrames);
+      o.progress || (::isatty(STDERR_FILENO) != 0 && !o.json && m.frameCount >= kLongClipFrames);
   ProgressBar bar("import-bvh", showProgress);
 
   nlohmann::json report;
@@ -174,7 +176,9 @@ int run(const Opts& o) {
     ro.names = user;
     ro.clipName = clipName;
     ro.ground = o.ground == "clip" ? anim::BvhGround::Clip : anim::BvhGround::Contact;
-    ro.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
+    ro.progress = [&bar](std::size_t done, std::size_t total) {
+      bar.update(static_cast<long long>(done), static_cast<long long>(total));
+    };
     anim::BvhRetargetResult r = anim::retargetBvh(m, h.value, ro, o.file);
     diags.append(r.diagnostics);
     if (!r.ok()) {

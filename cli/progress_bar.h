@@ -1,34 +1,42 @@
-// A progress bar on standard error for long jobs: `label [#####.....]  42%  220/524`, redrawn
-// in place at most every 1/20 s and at the end, then cleared. Off unless enabled, so verbs
-// decide when to show it (a TTY, or their --progress flag).
+// A progress bar on standard error for long verbs (workspace, edit): drawn only when stderr is a
+// terminal, redrawn at most once per percent, erased when done.
 #pragma once
 
-#include <chrono>
-#include <cstddef>
+#include <unistd.h>
+
+#include <cstdio>
 #include <string>
 
 namespace hanim::cli {
 
-// True when standard error is a terminal.
-bool stderrIsTerminal();
-
 class ProgressBar {
  public:
-  ProgressBar(std::string label, bool enabled) : label_(std::move(label)), enabled_(enabled) {}
+  explicit ProgressBar(std::string label, bool enabled = ::isatty(STDERR_FILENO) != 0)
+      : label_(std::move(label)), enabled_(enabled) {}
   ~ProgressBar() { finish(); }
-  ProgressBar(const ProgressBar&) = delete;
-  ProgressBar& operator=(const ProgressBar&) = delete;
-
-  void update(std::size_t done, std::size_t total);
-  // Erases the bar (idempotent).
-  void finish();
-  bool enabled() const { return enabled_; }
+  void update(long long done, long long total) {
+    if (!enabled_ || total <= 0) return;
+    const int percent = static_cast<int>(100 * done / total);
+    if (percent == last_) return;
+    last_ = percent;
+    const int width = 30, filled = width * percent / 100;
+    std::fprintf(stderr, "\r%s [%s%s] %3d%%", label_.c_str(), std::string(filled, '#').c_str(),
+                 std::string(width - filled, ' ').c_str(), percent);
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+  void finish() {
+    if (!drawn_) return;
+    std::fprintf(stderr, "\r%*s\r", static_cast<int>(label_.size()) + 40, "");
+    std::fflush(stderr);
+    drawn_ = false;
+  }
 
  private:
   std::string label_;
-  bool enabled_ = false;
+  bool enabled_;
+  int last_ = -1;
   bool drawn_ = false;
-  std::chrono::steady_clock::time_point last_{};
 };
 
 }  // namespace hanim::cli
