@@ -22,3 +22,15 @@ add_executable(fk_skin fk_skin.cpp)
 target_link_libraries(fk_skin PRIVATE hanim::core benchmark::benchmark)
 target_include_directories(fk_skin PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fk_skin PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# bench/ik_vs_kdl: our IK side by side with Orocos KDL's (liborocos-kdl-dev) on the same chains,
+# TRAC-IK protocol. Optional: skipped when KDL is not installed.
+find_package(orocos_kdl CONFIG QUIET)
+if(orocos_kdl_FOUND)
+  add_executable(ik_vs_kdl ik_vs_kdl.cpp kdl_humanoid.cpp)
+  target_link_libraries(ik_vs_kdl PRIVATE hanim::core ${orocos_kdl_LIBRARIES})
+  target_include_directories(ik_vs_kdl PRIVATE ${PROJECT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
+  target_compile_definitions(ik_vs_kdl PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+else()
+  message(STATUS "hanim: Orocos KDL not found, bench/ik_vs_kdl is not built")
+endif()

@@ -3,6 +3,7 @@
 // needs, allocated when the model or the task list changes size, never per iteration.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <vector>
@@ -36,6 +37,15 @@ struct IkLevel {
   Eigen::MatrixXd b;  // rows × n: Uᵀ·jh scaled (projector update)
 };
 
+// Scratch of the Levenberg–Marquardt method (Method::Lm): k = min(task rows, DOFs).
+struct IkLmScratch {
+  Eigen::MatrixXd a;                // k × k: J Jᵀ + λI (rows ≤ DOFs) or Jᵀ J + λI
+  Eigen::LLT<Eigen::MatrixXd> llt;  // of a
+  Eigen::VectorXd r, y;             // rows: the error left after the fixed DOFs; A⁻¹ r
+  Eigen::VectorXd z, jz, ky, kz;    // DOFs / rows: the posture step and its projection
+  double lengthScale = 1;           // position rows are divided by it (metres → radians)
+};
+
 struct IkData {
   Pose pose;                // the working pose; the solution after solve()
   Eigen::VectorXd q;        // per DOF: Euler angle or translation value (Ball DOFs: 0)
@@ -65,6 +75,7 @@ struct IkData {
   };
   State backup, best;
   std::vector<double> levelError, backupLevelError;  // per level: weighted error sum
+  IkLmScratch lm;
 };
 
 IkData makeIkData(const IkModel& model);

@@ -2,12 +2,14 @@
 #include "ik/solve.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <random>
 
 #include "ik/detail/kinematics.h"
+#include "ik/detail/levenberg_marquardt.h"
 
 namespace hanim::ik {
 
@@ -23,14 +25,17 @@ std::string_view methodName(Method m) {
       return "dls";
     case Method::Prioritized:
       return "prioritized";
+    case Method::Lm:
+      return "lm";
   }
   return "?";
 }
 
 std::optional<Method> parseMethod(std::string_view name) {
-  for (Method m :
-       {Method::Moment, Method::Ccd, Method::Transpose, Method::Dls, Method::Prioritized})
+  for (Method m : {Method::Moment, Method::Ccd, Method::Transpose, Method::Dls, Method::Prioritized,
+                   Method::Lm})
     if (name == methodName(m)) return m;
+  if (name == "levenberg-marquardt") return Method::Lm;
   if (name == "jt" || name == "jacobian-transpose") return Method::Transpose;
   if (name == "pik" || name == "priority") return Method::Prioritized;
   if (name == "damped-least-squares") return Method::Dls;
@@ -48,6 +53,8 @@ int defaultIterations(Method m) {
     case Method::Dls:
     case Method::Prioritized:
       return 500;
+    case Method::Lm:
+      return 200;
   }
   return 500;
 }
@@ -68,8 +75,10 @@ std::string_view statusName(IkStatus s) {
 
 namespace {
 
+using Clock = detail::Clock;
+
 IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& data,
-                   const SolveOptions& options);
+                   const SolveOptions& options, Clock::time_point deadline);
 
 bool finite(const Vec3& v) { return v.allFinite(); }
 
@@ -236,9 +245,14 @@ void randomise(const IkModel& model, IkData& data, std::mt19937& rng) {
 
 IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
                const SolveOptions& options) {
-  IkResult result = solveOnce(model, tasks, data, options);
+  const bool budgeted = options.timeBudget > 0;
+  const Clock::time_point deadline =
+      budgeted ? Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double>(options.timeBudget))
+               : Clock::time_point::max();
+  IkResult result = solveOnce(model, tasks, data, options, deadline);
   if (result.status == IkStatus::InvalidInput || result.status == IkStatus::Reached ||
-      options.restarts <= 0)
+      (options.restarts <= 0 && !budgeted) || (budgeted && Clock::now() >= deadline))
     return result;
   // Restarts from random in-limit poses (limits make local minima); the best result is kept,
   // compared level by level.
@@ -247,9 +261,10 @@ IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
   IkResult best = result;
   int iterations = result.iterations;
   std::mt19937 rng(20051115);
-  for (int r = 0; r < options.restarts; ++r) {
+  for (int r = 0; budgeted || r < options.restarts; ++r) {
+    if (budgeted && Clock::now() >= deadline) break;
     randomise(model, data, rng);
-    IkResult trial = solveOnce(model, tasks, data, options);
+    IkResult trial = solveOnce(model, tasks, data, options, deadline);
     iterations += trial.iterations;
     std::vector<double>& errors = levelErrors(tasks, data, trial.residuals, data.levelError);
     if (trial.status == IkStatus::Reached || worse(bestErrors, errors)) {
@@ -268,11 +283,17 @@ IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
 namespace {
 
 IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& data,
-                   const SolveOptions& options) {
+                   const SolveOptions& options, Clock::time_point deadline) {
   IkResult result;
   result.message = validate(model, tasks, data, options);
   if (!result.message.empty()) return result;
   const Method method = options.method;
+  if (method == Method::Lm) {
+    result = detail::solveLevenbergMarquardt(model, tasks, data, options, deadline);
+    result.status = statusOf(tasks, result.residuals);
+    return result;
+  }
+  const bool budgeted = deadline != Clock::time_point::max();
   prepare(model, tasks, data, method == Method::Prioritized);
   result.residuals.resize(tasks.size());
   const int maxIterations =
@@ -316,11 +337,14 @@ IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& da
     const bool stalled = it >= window && old - total <= options.stallTolerance * (1 + old);
     history[static_cast<std::size_t>(it % window)] = total;
     if ((hardReached && (!hasPosture || stalled)) || stalled || it >= maxIterations) break;
+    if (budgeted && Clock::now() >= deadline) break;
     if (jacobianMethod) {
       levelErrors(tasks, data, result.residuals, data.backupLevelError);
       saveState(data, data.backup);
     }
     switch (method) {
+      case Method::Lm:  // handled above
+        break;
       case Method::Moment:
         detail::momentSweep(model, tasks, data, momentGain);
         break;

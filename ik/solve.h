@@ -18,6 +18,13 @@
 //               on the error left by levels 1..k−1, P_k = P_{k−1} − (J_k P_{k−1})⁺(J_k P_{k−1});
 //               DOFs whose step would cross a limit are clamped to it, dropped from the
 //               active set, and the whole cascade is solved again.
+//   Lm          Levenberg–Marquardt (ik/levenberg_marquardt.cpp): all position / orientation /
+//               frame tasks stacked by weight (position rows divided by the chain's length so
+//               metres and radians weigh alike), damping λ = μ (½|e|² + λ₀) after Sugihara
+//               (2011), μ raised on a rejected step and lowered on an accepted one; DOFs a step
+//               would push past a limit are fixed at it and the step solved again for the
+//               others. Posture tasks act in the null space of the others, faded out as they
+//               converge. Stops as soon as every non-posture task is within tolerance.
 // Every method: stiffness scales each DOF's step by (1 − stiffness); every DOF ends within its
 // limits; steps are capped (maxPositionStep, maxAngleStep) so the linearisation holds, and the
 // Jacobian methods halve their step while the total error does not decrease.
@@ -33,9 +40,11 @@
 
 namespace hanim::ik {
 
-enum class Method : std::uint8_t { Moment, Ccd, Transpose, Dls, Prioritized };
-std::string_view methodName(Method m);  // "moment", "ccd", "transpose", "dls", "prioritized"
-std::optional<Method> parseMethod(std::string_view name);  // the names above (+ "jt", "pik")
+enum class Method : std::uint8_t { Moment, Ccd, Transpose, Dls, Prioritized, Lm };
+// "moment", "ccd", "transpose", "dls", "prioritized", "lm"
+std::string_view methodName(Method m);
+// The names above (+ "jt", "pik", "levenberg-marquardt").
+std::optional<Method> parseMethod(std::string_view name);
 
 struct SolveOptions {
   Method method = Method::Prioritized;
@@ -56,6 +65,9 @@ struct SolveOptions {
   // When the first attempt does not reach every task: this many more from random in-limit
   // poses of the rotation DOFs (deterministic), keeping the best (level by level).
   int restarts = 0;
+  // Seconds; > 0: the whole solve stops after this long, and restarts go on (whatever
+  // `restarts` says) until every task is reached or the time is spent. Checked every iteration.
+  double timeBudget = 0;
 };
 int defaultIterations(Method m);
 
