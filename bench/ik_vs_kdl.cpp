@@ -28,7 +28,8 @@
 // kinematics and ours are compared on 200 of the sample poses (must agree to 1e-9).
 // Output: progress on stderr; at the end one JSON line per chain and solver on stdout:
 //   {"chain": …, "solver": …, "success_rate": …, "median_us": …, "p99_us": …, "mean_us": …,
-//    "samples": …}   (success_rate a fraction; times over all samples, failures included)
+//    "wall_median_us": …, "samples": …}  (success_rate a fraction; times are CPU time over all
+//    samples, failures included)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -65,7 +66,9 @@ constexpr double kTolerance = 1e-5;
 
 struct Settings {
   int samples = 10000;
-  double budget = 5e-3;  // seconds
+  double budget = 5e-3;     // seconds
+  bool wallBudget = false;  // count the budget in wall time (default: this thread's CPU time)
+  double kdlLambda = 1e-2;  // TreeIkSolverVel_wdls damping (0, its default, gives NaN steps)
   unsigned seed = 42;
   std::string only;  // run only the chain of this name
 };
@@ -88,19 +91,37 @@ struct Problem {
 
 struct Outcome {
   std::string chain, solver;
-  double successRate = 0, medianUs = 0, p99Us = 0, meanUs = 0;  // thread CPU time
-  double wallMedianUs = 0, wallP99Us = 0;
+  double successRate = 0, medianUs = 0, p99Us = 0, meanUs = 0;  // CPU time per solve
+  double wallMedianUs = 0;
   int samples = 0;
 };
 
-// This thread's CPU time in seconds: on a shared machine the wall clock mostly measures the
-// other processes.
+// This thread's CPU time in seconds (a system call: microseconds in a VM, so never per
+// iteration).
 double cpuSeconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
+double wallSeconds() {
+  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
 
+// A budget in CPU time (or wall time with --wall-budget), checked as ik::solve does: the cheap
+// wall clock first, the CPU clock only once the wall budget is spent.
+struct Budget {
+  double seconds = 5e-3;
+  bool cpu = true;
+  double wall0 = 0, cpu0 = 0;
+  void start() {
+    wall0 = wallSeconds();
+    if (cpu) cpu0 = cpuSeconds();
+  }
+  bool spent() const {
+    if (wallSeconds() - wall0 < seconds) return false;
+    return !cpu || cpuSeconds() - cpu0 >= seconds;
+  }
+};
 void percentiles(std::vector<double> us, double& median, double& p99) {
   std::sort(us.begin(), us.end());
   median = us[us.size() / 2];
@@ -212,18 +233,33 @@ bool checkForwardKinematics(const Problem& p) {
   return true;
 }
 
-// Runs `solveOne(i)` on every sample, timing each call (CPU and wall), then `verify(i)`
-// (untimed): a sample succeeds when both say so.
+// The CPU time one cpuSeconds() pair adds to what it measures (a system call in a VM): the
+// median of many empty measurements, subtracted from every sample.
+double clockOverhead() {
+  std::vector<double> d(2001);
+  for (double& x : d) {
+    const double c0 = cpuSeconds();
+    x = cpuSeconds() - c0;
+  }
+  std::sort(d.begin(), d.end());
+  return d[d.size() / 2];
+}
+
+// Runs `solveOne(i)` on every sample, timing each call, then `verify(i)` (untimed): a sample
+// succeeds when both say so. Times are this thread's CPU time (less the clock's own cost): on
+// a loaded machine the wall clock also counts the other processes, and more so the longer a
+// solve takes. Wall-clock medians are reported beside them.
 Outcome measure(const Problem& p, const std::string& solver,
                 const std::function<bool(std::size_t)>& solveOne,
                 const std::function<bool(std::size_t)>& verify) {
+  static const double overhead = clockOverhead();
   std::vector<double> us(p.poses.size()), wall(p.poses.size());
   int ok = 0;
   for (std::size_t i = 0; i < p.poses.size(); ++i) {
     const auto w0 = Clock::now();
     const double c0 = cpuSeconds();
     const bool claimed = solveOne(i);
-    us[i] = (cpuSeconds() - c0) * 1e6;
+    us[i] = std::max(0.0, cpuSeconds() - c0 - overhead) * 1e6;
     wall[i] = std::chrono::duration<double, std::micro>(Clock::now() - w0).count();
     if (claimed && verify(i)) ++ok;
   }
@@ -236,12 +272,12 @@ Outcome measure(const Problem& p, const std::string& solver,
   for (double u : us) sum += u;
   o.meanUs = sum / static_cast<double>(us.size());
   percentiles(us, o.medianUs, o.p99Us);
-  percentiles(wall, o.wallMedianUs, o.wallP99Us);
+  double wallP99 = 0;
+  percentiles(wall, o.wallMedianUs, wallP99);
   std::fprintf(stderr,
                "  %-18s success %6.2f %%  CPU median %8.1f us  p99 %8.1f us  mean %8.1f us  "
-               "(wall median %.1f, p99 %.1f)\n",
-               solver.c_str(), 100 * o.successRate, o.medianUs, o.p99Us, o.meanUs, o.wallMedianUs,
-               o.wallP99Us);
+               "(wall median %.1f us)\n",
+               solver.c_str(), 100 * o.successRate, o.medianUs, o.p99Us, o.meanUs, o.wallMedianUs);
   return o;
 }
 
@@ -255,7 +291,9 @@ Outcome runOurs(const Problem& p, const Settings& s, ik::Method method) {
   const ik::SolveOptions options{.method = method,
                                  .positionTolerance = kTolerance,
                                  .orientationTolerance = kTolerance,
-                                 .timeBudget = s.budget};
+                                 .timeBudget = s.budget,
+                                 .budgetInCpuTime = !s.wallBudget};
+  const bool debug = std::getenv("IK_BENCH_DEBUG") != nullptr;
   // The targets as tasks, all made before timing.
   std::vector<std::vector<ik::Task>> perSample(p.poses.size(), tasks);
   for (std::size_t i = 0; i < p.poses.size(); ++i)
@@ -270,7 +308,15 @@ Outcome runOurs(const Problem& p, const Settings& s, ik::Method method) {
       p, "hanim_" + std::string(ik::methodName(method)),
       [&](std::size_t i) {
         ik::setPose(p.model, seedPose, data);
-        return ik::solve(p.model, perSample[i], data, options).status == ik::IkStatus::Reached;
+        const ik::IkResult r = ik::solve(p.model, perSample[i], data, options);
+        if (debug && r.status != ik::IkStatus::Reached) {
+          std::fprintf(stderr, "    sample %zu: %s after %d iterations;", i,
+                       std::string(ik::statusName(r.status)).c_str(), r.iterations);
+          for (const ik::TaskResidual& t : r.residuals)
+            std::fprintf(stderr, " %.2g m %.2g rad", t.position, t.angle);
+          std::fprintf(stderr, "\n");
+        }
+        return r.status == ik::IkStatus::Reached;
       },
       [&](std::size_t i) {
         // Independently of the solver: its limits, and our FK of the pose it left.
@@ -283,8 +329,7 @@ Outcome runOurs(const Problem& p, const Settings& s, ik::Method method) {
 }
 
 // The KDL solvers: `attempt(q_init, i, q_out)` does one call; true when it converged. After
-// `restartAfter` calls without success, a random restart. The budget is counted in this
-// thread's CPU time (on a loaded machine that is more than 5 ms of wall time: it favours KDL).
+// `restartAfter` calls without success, a random restart, until the budget is spent.
 Outcome runKdl(
     const Problem& p, const Settings& s, const std::string& name, int restartAfter,
     const std::function<bool(const KDL::JntArray&, std::size_t, KDL::JntArray&)>& attempt) {
@@ -293,11 +338,12 @@ Outcome runKdl(
   return measure(
       p, name,
       [&](std::size_t i) {
-        const double t0 = cpuSeconds();
+        Budget budget{.seconds = s.budget, .cpu = !s.wallBudget};
+        budget.start();
         qInit = p.seed;
         for (int calls = 1;; ++calls) {
           if (attempt(qInit, i, qOut) && wrapIntoLimits(p, qOut)) return true;
-          if (cpuSeconds() - t0 >= s.budget) return false;
+          if (budget.spent()) return false;
           if (calls % restartAfter == 0)
             randomQ(p, rng, qInit);
           else
@@ -335,6 +381,7 @@ std::vector<Outcome> runProblem(Problem& p, const Settings& s) {
   } else {
     KDL::TreeFkSolverPos_recursive fk(p.kdl.tree);
     KDL::TreeIkSolverVel_wdls vel(p.kdl.tree, p.kdl.endpoints);
+    vel.setLambda(s.kdlLambda);
     KDL::TreeIkSolverPos_NR_JL nrjl(p.kdl.tree, p.kdl.endpoints, p.kdl.lower, p.kdl.upper, fk, vel,
                                     1, kTolerance);
     KDL::Frames goal;
@@ -416,11 +463,17 @@ int main(int argc, char** argv) {
       s.budget = std::atof(value().c_str()) * 1e-3;
     else if (a == "--seed")
       s.seed = static_cast<unsigned>(std::atoi(value().c_str()));
+    else if (a == "--kdl-lambda")
+      s.kdlLambda = std::atof(value().c_str());
+    else if (a == "--wall-budget")
+      s.wallBudget = true;
     else if (a == "--chain")
       s.only = value();
     else if (a == "--help" || a == "-h") {
       std::printf(
-          "usage: ik_vs_kdl [--samples N] [--budget-ms MS] [--seed S] [--chain NAME]\n"
+          "usage: ik_vs_kdl [--samples N] [--budget-ms MS] [--wall-budget] [--kdl-lambda L] "
+          "[--seed S] "
+          "[--chain NAME]\n"
           "chains: arm7_6d, whole_body_loa2\n");
       return 0;
     } else {
@@ -428,7 +481,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::fprintf(stderr, "load average (1 min) at start: %.2f\n", loadAverage());
+  std::fprintf(stderr, "load average (1 min) at start: %.2f; CPU clock cost %.2f us\n",
+               loadAverage(), 1e6 * clockOverhead());
   std::vector<Outcome> outcomes;
   for (auto make : {armProblem, wholeBodyProblem}) {
     std::optional<Problem> p = make();
@@ -442,9 +496,8 @@ int main(int argc, char** argv) {
   for (const Outcome& o : outcomes)
     std::printf(
         "{\"chain\": \"%s\", \"solver\": \"%s\", \"success_rate\": %.4f, \"median_us\": %.1f, "
-        "\"p99_us\": %.1f, \"mean_us\": %.1f, \"wall_median_us\": %.1f, \"wall_p99_us\": %.1f, "
-        "\"samples\": %d}\n",
+        "\"p99_us\": %.1f, \"mean_us\": %.1f, \"wall_median_us\": %.1f, \"samples\": %d}\n",
         o.chain.c_str(), o.solver.c_str(), o.successRate, o.medianUs, o.p99Us, o.meanUs,
-        o.wallMedianUs, o.wallP99Us, o.samples);
+        o.wallMedianUs, o.samples);
   return 0;
 }

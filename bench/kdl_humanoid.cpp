@@ -90,7 +90,13 @@ KDL::Frame effectorFrame(const Humanoid& h, const Pose& pose, const ik::Effector
 
 void frameError(const KDL::Frame& a, const KDL::Frame& b, double& position, double& angle) {
   position = (a.p - b.p).Norm();
-  angle = KDL::diff(a.M, b.M).Norm();
+  // Not KDL::diff: its Rotation::GetRot calls angles below ~1e-6 zero.
+  double x, y, z, w;
+  a.M.GetQuaternion(x, y, z, w);
+  const Quat qa(w, x, y, z);
+  b.M.GetQuaternion(x, y, z, w);
+  const Quat qb(w, x, y, z);
+  angle = qa.normalized().angularDistance(qb.normalized());
 }
 
 }  // namespace hanim::bench

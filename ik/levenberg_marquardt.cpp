@@ -222,13 +222,12 @@ void restore(IkData& data) {
 }  // namespace
 
 IkResult solveLevenbergMarquardt(const IkModel& model, std::span<const Task> tasks, IkData& data,
-                                 const SolveOptions& options, Clock::time_point deadline) {
+                                 const SolveOptions& options, const Deadline& deadline) {
   using namespace lm_impl;
   IkResult result;
   const int rows = prepare(model, tasks, data);
   const bool hasPosture =
       std::any_of(tasks.begin(), tasks.end(), [](const Task& t) { return !hardTask(t); });
-  const bool budgeted = deadline != Clock::time_point::max();
   const int maxIterations =
       options.maxIterations > 0 ? options.maxIterations : defaultIterations(Method::Lm);
   updateKinematics(model, tasks, data);
@@ -239,7 +238,7 @@ IkResult solveLevenbergMarquardt(const IkModel& model, std::span<const Task> tas
   int lastProgress = 0, it = 0;
   for (; rows > 0 && !reached; ++it) {
     if (it >= maxIterations || it - lastProgress >= kStallWindow || mu > kMuMax) break;
-    if (budgeted && Clock::now() >= deadline) break;
+    if (deadline.passed()) break;
     buildJacobian(model, tasks, data);
     const double postureGain =
         hasPosture ? kPostureGain * std::min(1.0, std::sqrt(2 * e) / kPostureFade) : 0;

@@ -75,10 +75,10 @@ std::string_view statusName(IkStatus s) {
 
 namespace {
 
-using Clock = detail::Clock;
+using detail::Deadline;
 
 IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& data,
-                   const SolveOptions& options, Clock::time_point deadline);
+                   const SolveOptions& options, const Deadline& deadline);
 
 bool finite(const Vec3& v) { return v.allFinite(); }
 
@@ -245,14 +245,11 @@ void randomise(const IkModel& model, IkData& data, std::mt19937& rng) {
 
 IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
                const SolveOptions& options) {
-  const bool budgeted = options.timeBudget > 0;
-  const Clock::time_point deadline =
-      budgeted ? Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                    std::chrono::duration<double>(options.timeBudget))
-               : Clock::time_point::max();
+  const Deadline deadline(options);
+  const bool budgeted = deadline.active();
   IkResult result = solveOnce(model, tasks, data, options, deadline);
   if (result.status == IkStatus::InvalidInput || result.status == IkStatus::Reached ||
-      (options.restarts <= 0 && !budgeted) || (budgeted && Clock::now() >= deadline))
+      (options.restarts <= 0 && !budgeted) || deadline.passed())
     return result;
   // Restarts from random in-limit poses (limits make local minima); the best result is kept,
   // compared level by level.
@@ -262,7 +259,7 @@ IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
   int iterations = result.iterations;
   std::mt19937 rng(20051115);
   for (int r = 0; budgeted || r < options.restarts; ++r) {
-    if (budgeted && Clock::now() >= deadline) break;
+    if (deadline.passed()) break;
     randomise(model, data, rng);
     IkResult trial = solveOnce(model, tasks, data, options, deadline);
     iterations += trial.iterations;
@@ -283,7 +280,7 @@ IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
 namespace {
 
 IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& data,
-                   const SolveOptions& options, Clock::time_point deadline) {
+                   const SolveOptions& options, const Deadline& deadline) {
   IkResult result;
   result.message = validate(model, tasks, data, options);
   if (!result.message.empty()) return result;
@@ -293,7 +290,6 @@ IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& da
     result.status = statusOf(tasks, result.residuals);
     return result;
   }
-  const bool budgeted = deadline != Clock::time_point::max();
   prepare(model, tasks, data, method == Method::Prioritized);
   result.residuals.resize(tasks.size());
   const int maxIterations =
@@ -337,7 +333,7 @@ IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& da
     const bool stalled = it >= window && old - total <= options.stallTolerance * (1 + old);
     history[static_cast<std::size_t>(it % window)] = total;
     if ((hardReached && (!hasPosture || stalled)) || stalled || it >= maxIterations) break;
-    if (budgeted && Clock::now() >= deadline) break;
+    if (deadline.passed()) break;
     if (jacobianMethod) {
       levelErrors(tasks, data, result.residuals, data.backupLevelError);
       saveState(data, data.backup);

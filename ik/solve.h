@@ -68,6 +68,9 @@ struct SolveOptions {
   // Seconds; > 0: the whole solve stops after this long, and restarts go on (whatever
   // `restarts` says) until every task is reached or the time is spent. Checked every iteration.
   double timeBudget = 0;
+  // Count timeBudget in this thread's CPU time instead of wall time (benchmarks on a shared
+  // machine, where the wall clock also counts the other processes).
+  bool budgetInCpuTime = false;
 };
 int defaultIterations(Method m);
 
