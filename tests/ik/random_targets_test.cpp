@@ -58,7 +58,7 @@ struct Stats {
   double seconds = 0, worstViolation = 0;
 };
 
-Stats run(const Humanoid& h, Method method, int count, int restarts) {
+Stats run(const Humanoid& h, Method method, int count, int restarts, double budget = 0) {
   const std::vector<int> arm = leftArm(h);
   REQUIRE(arm.size() >= 3);
   const IkModel model = makeIkModel(h, {.joints = arm});
@@ -71,8 +71,9 @@ Stats run(const Humanoid& h, Method method, int count, int restarts) {
     const Task task = positionTask(wrist, effectorPosition(h, goal, wrist));
     setPose(model, restPose(h), data);
     const auto t0 = std::chrono::steady_clock::now();
-    const IkResult r =
-        solve(model, std::span(&task, 1), data, {.method = method, .restarts = restarts});
+    const IkResult r = solve(
+        model, std::span(&task, 1), data,
+        {.method = method, .restarts = restarts, .timeBudget = budget, .budgetInCpuTime = true});
     s.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++s.total;
     s.iterations += r.iterations;
@@ -96,8 +97,8 @@ Stats run(const Humanoid& h, Method method, int count, int restarts) {
 void report(const char* file) {
   auto h = test::modelHumanoid(file);
   if (!h) return;
-  for (Method m :
-       {Method::Moment, Method::Ccd, Method::Transpose, Method::Dls, Method::Prioritized}) {
+  for (Method m : {Method::Moment, Method::Ccd, Method::Transpose, Method::Dls, Method::Prioritized,
+                   Method::Lm}) {
     for (int restarts : {0, 10}) {
       if (m == Method::Moment && restarts > 0) continue;  // too slow to restart in a test
       const int count = m == Method::Moment ? 25 : 100;
@@ -108,7 +109,9 @@ void report(const char* file) {
                                 << " %), mean iterations " << double(s.iterations) / s.total
                                 << ", mean " << 1e3 * s.seconds / s.total << " ms/solve");
       CHECK(s.worstViolation <= 1e-9);
-      if ((m == Method::Dls || m == Method::Prioritized) && restarts > 0) CHECK(rate >= 95);
+      if ((m == Method::Dls || m == Method::Prioritized || m == Method::Lm) && restarts > 0)
+        CHECK(rate >= 95);
+      if (m == Method::Lm) CHECK(rate >= (restarts > 0 ? 100 : 85));
     }
   }
 }
@@ -123,4 +126,16 @@ TEST_CASE("random reachable wrist targets on the LOA 2 humanoid are reached") {
 }
 TEST_CASE("random reachable wrist targets on the course skeleton are reached within limits") {
   report("course_skeleton.wrl");
+}
+
+TEST_CASE("a time budget restarts until the course skeleton's targets are all reached") {
+  auto h = test::modelHumanoid("course_skeleton.wrl");
+  if (!h) return;
+  const Stats once = run(*h, Method::Lm, 100, 0);
+  const Stats budgeted = run(*h, Method::Lm, 100, 0, 0.05);
+  MESSAGE("course_skeleton.wrl lm: " << once.reached << "/100 without restarts, "
+                                     << budgeted.reached << "/100 with a 50 ms budget");
+  CHECK(once.reached < 100);  // local minima from the rest pose: restarts are needed
+  CHECK(budgeted.reached == 100);
+  CHECK(budgeted.iterations > once.iterations);
 }

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <random>
 
 #include "tests/ik/ik_test_util.h"
@@ -30,8 +31,8 @@ const char* kArm = R"(<X3D profile="Immersive" version="4.0"><Scene>
  </HAnimJoint>
 </HAnimHumanoid></Scene></X3D>)";
 
-const Method kMethods[] = {Method::Moment, Method::Ccd, Method::Transpose, Method::Dls,
-                           Method::Prioritized};
+const Method kMethods[] = {Method::Moment, Method::Ccd,         Method::Transpose,
+                           Method::Dls,    Method::Prioritized, Method::Lm};
 
 double angleOf(const Quat& q) {  // rotation about +Z, in (−π, π]
   return 2 * std::atan2(q.z(), q.w());
@@ -173,4 +174,30 @@ TEST_CASE("stiffness 1 freezes an axis and an orientation task turns the hand") 
   IkResult r = solve(free, std::span(&turn, 1), p2);
   CHECK(r.status == IkStatus::Reached);
   CHECK(effectorOrientation(*h, p2, turn.effector).angularDistance(goal) < 1e-3);
+}
+
+TEST_CASE("a spent time budget stops a solve that cannot succeed") {
+  auto h = test::humanoidFromText(kArm, "arm.x3d");
+  REQUIRE(h);
+  const IkModel model =
+      makeIkModel(*h, {.joints = {h->findJoint("l_shoulder"), h->findJoint("l_elbow")}});
+  const Task far = positionTask(*findEffector(*h, "l_radiocarpal"), Vec3(0.3, 0.8, 0));
+  const SolveOptions once{.method = Method::Lm};
+  SolveOptions budgeted = once;
+  budgeted.timeBudget = 0.02;
+  budgeted.budgetInCpuTime = true;
+  Pose a = restPose(*h), b = restPose(*h);
+  const IkResult r1 = solve(model, std::span(&far, 1), a, once);
+  timespec t0{}, t1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+  const IkResult r2 = solve(model, std::span(&far, 1), b, budgeted);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+  const double spent =
+      static_cast<double>(t1.tv_sec - t0.tv_sec) + 1e-9 * (t1.tv_nsec - t0.tv_nsec);
+  CHECK(r2.status == IkStatus::Unreachable);
+  CHECK(r2.iterations > 3 * r1.iterations);  // it restarted, again and again
+  CHECK(spent >= 0.02);
+  CHECK(spent < 0.2);
+  // The best attempt is kept: as close as the single attempt got.
+  CHECK(r2.residuals[0].position <= r1.residuals[0].position + 1e-9);
 }
