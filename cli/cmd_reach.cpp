@@ -200,7 +200,8 @@ void addReachCommand(CLI::App& app, int& exitCode) {
                   "World target x,y,z (metres), or x,y,z,ax,ay,az,angle for position + "
                   "orientation")
       ->required();
-  cmd->add_option("--method", opts->method, "moment, ccd, transpose, dls or prioritized (default)");
+  cmd->add_option("--method", opts->method,
+                  "moment, ccd, transpose, dls, lm (Levenberg-Marquardt) or prioritized (default)");
   cmd->add_option("--fix", opts->fix, "Keep this joint centre or site where it is (repeatable)");
   cmd->add_option("--chain", opts->chain,
                   "Top joint of the chain that moves (default: below the root)");

@@ -40,6 +40,15 @@ Vec3 rotationVector(const Quat& q) {
 }
 
 bool hardTask(const Task& t) { return t.kind != TaskKind::Posture; }
+// Rows of the effector's point (a centre-of-mass task's point is the centre of mass, which
+// updateKinematics puts in effPosition) and of its orientation.
+bool positionRows(const Task& t) {
+  return t.kind == TaskKind::Position || t.kind == TaskKind::Frame ||
+         t.kind == TaskKind::CenterOfMass;
+}
+bool orientationRows(const Task& t) {
+  return t.kind == TaskKind::Orientation || t.kind == TaskKind::Frame;
+}
 
 // Rows, sizes and the length scale; once per attempt, allocating only when sizes change.
 int prepare(const IkModel& model, std::span<const Task> tasks, IkData& data) {
@@ -86,13 +95,13 @@ double evaluate(std::span<const Task> tasks, IkData& data, const SolveOptions& o
     const Task& task = tasks[t];
     if (!hardTask(task)) continue;
     const int row = data.taskRow[t];
-    const bool pos = task.kind != TaskKind::Orientation;
+    const bool pos = positionRows(task);
     if (pos) {
       const Vec3 d = task.targetPosition - data.effPosition[t];
       reached &= d.norm() <= o.positionTolerance;
       data.error.segment<3>(row) = (task.weight * invL) * d;
     }
-    if (task.kind != TaskKind::Position) {
+    if (orientationRows(task)) {
       const Vec3 v = rotationVector(task.targetOrientation * data.effOrientation[t].conjugate());
       reached &= v.norm() <= o.orientationTolerance;
       data.error.segment<3>(pos ? row + 3 : row) = task.weight * v;
@@ -101,16 +110,26 @@ double evaluate(std::span<const Task> tasks, IkData& data, const SolveOptions& o
   return 0.5 * data.error.squaredNorm();
 }
 
-void buildJacobian(const IkModel& model, std::span<const Task> tasks, IkData& data) {
+void buildJacobian(const IkModel& model, std::span<const Task> tasks, IkData& data,
+                   const SolveOptions& options) {
   const int n = model.dofs.size();
   const double invL = 1 / data.lm.lengthScale;
   data.jacobian.setZero();
   for (std::size_t t = 0; t < tasks.size(); ++t) {
     const Task& task = tasks[t];
-    if (!hardTask(task) || task.effector.joint < 0) continue;
+    if (!hardTask(task)) continue;
     const int row = data.taskRow[t];
-    const bool pos = task.kind != TaskKind::Orientation;
-    const bool rot = task.kind != TaskKind::Position;
+    if (task.kind == TaskKind::CenterOfMass) {
+      // centre_of_mass.cpp's rows, in our units; its (capped) error rows put back as ours.
+      const Vec3 e = data.error.segment<3>(row);
+      centerOfMassRows(model, task, data, row, options);
+      data.jacobian.middleRows<3>(row) *= invL;
+      data.error.segment<3>(row) = e;
+      continue;
+    }
+    if (task.effector.joint < 0) continue;
+    const bool pos = positionRows(task);
+    const bool rot = orientationRows(task);
     const int rotRow = pos ? row + 3 : row;
     const Vec3& p = data.effPosition[t];
     for (int d = 0; d < n; ++d) {
@@ -239,7 +258,7 @@ IkResult solveLevenbergMarquardt(const IkModel& model, std::span<const Task> tas
   for (; rows > 0 && !reached; ++it) {
     if (it >= maxIterations || it - lastProgress >= kStallWindow || mu > kMuMax) break;
     if (deadline.passed()) break;
-    buildJacobian(model, tasks, data);
+    buildJacobian(model, tasks, data, options);
     const double postureGain =
         hasPosture ? kPostureGain * std::min(1.0, std::sqrt(2 * e) / kPostureFade) : 0;
     computeStep(model, tasks, data, mu * (e + kLambda0), postureGain);

@@ -19,10 +19,10 @@
 //               DOFs whose step would cross a limit are clamped to it, dropped from the
 //               active set, and the whole cascade is solved again.
 //   Lm          Levenberg–Marquardt (ik/levenberg_marquardt.cpp): all position / orientation /
-//               frame tasks stacked by weight (position rows divided by the chain's length so
-//               metres and radians weigh alike), damping λ = μ (½|e|² + λ₀) after Sugihara
-//               (2011), μ raised on a rejected step and lowered on an accepted one; DOFs a step
-//               would push past a limit are fixed at it and the step solved again for the
+//               frame / centre-of-mass tasks stacked by weight (position rows divided by the
+//               chain's length so metres and radians weigh alike), damping λ = μ (½|e|² + λ₀) after
+//               Sugihara (2011), μ raised on a rejected step and lowered on an accepted one; DOFs a
+//               step would push past a limit are fixed at it and the step solved again for the
 //               others. Posture tasks act in the null space of the others, faded out as they
 //               converge. Stops as soon as every non-posture task is within tolerance.
 // Every method: stiffness scales each DOF's step by (1 − stiffness); every DOF ends within its

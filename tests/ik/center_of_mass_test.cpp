@@ -55,7 +55,7 @@ TEST_CASE("centre of mass by hand: file masses, and a turned shoulder") {
   const double theta = M_PI / 3;
   const Vec3 target(0.75 * std::cos(theta), 0.875 + 0.75 * std::sin(theta), 0);
   const IkModel model = makeIkModel(*h, {.joints = {shoulder}});
-  for (Method method : {Method::Dls, Method::Prioritized, Method::Transpose}) {
+  for (Method method : {Method::Dls, Method::Prioritized, Method::Transpose, Method::Lm}) {
     CAPTURE(methodName(method));
     Pose p = restPose(*h);
     const Task task = centerOfMassTask(m, target);
