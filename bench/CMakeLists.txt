@@ -33,3 +33,15 @@ add_executable(import_bvh import_bvh.cpp)
 target_link_libraries(import_bvh PRIVATE hanim::core benchmark::benchmark)
 target_include_directories(import_bvh PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(import_bvh PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# bench/ik_vs_kdl: our IK side by side with Orocos KDL's (liborocos-kdl-dev) on the same chains,
+# TRAC-IK protocol. Optional: skipped when KDL is not installed.
+find_package(orocos_kdl CONFIG QUIET)
+if(orocos_kdl_FOUND)
+  add_executable(ik_vs_kdl ik_vs_kdl.cpp kdl_humanoid.cpp)
+  target_link_libraries(ik_vs_kdl PRIVATE hanim::core ${orocos_kdl_LIBRARIES})
+  target_include_directories(ik_vs_kdl PRIVATE ${PROJECT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
+  target_compile_definitions(ik_vs_kdl PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+else()
+  message(STATUS "hanim: Orocos KDL not found, bench/ik_vs_kdl is not built")
+endif()

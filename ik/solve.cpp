@@ -2,12 +2,14 @@
 #include "ik/solve.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <random>
 
 #include "ik/detail/kinematics.h"
+#include "ik/detail/levenberg_marquardt.h"
 
 namespace hanim::ik {
 
@@ -23,14 +25,17 @@ std::string_view methodName(Method m) {
       return "dls";
     case Method::Prioritized:
       return "prioritized";
+    case Method::Lm:
+      return "lm";
   }
   return "?";
 }
 
 std::optional<Method> parseMethod(std::string_view name) {
-  for (Method m :
-       {Method::Moment, Method::Ccd, Method::Transpose, Method::Dls, Method::Prioritized})
+  for (Method m : {Method::Moment, Method::Ccd, Method::Transpose, Method::Dls, Method::Prioritized,
+                   Method::Lm})
     if (name == methodName(m)) return m;
+  if (name == "levenberg-marquardt") return Method::Lm;
   if (name == "jt" || name == "jacobian-transpose") return Method::Transpose;
   if (name == "pik" || name == "priority") return Method::Prioritized;
   if (name == "damped-least-squares") return Method::Dls;
@@ -48,6 +53,8 @@ int defaultIterations(Method m) {
     case Method::Dls:
     case Method::Prioritized:
       return 500;
+    case Method::Lm:
+      return 200;
   }
   return 500;
 }
@@ -68,8 +75,10 @@ std::string_view statusName(IkStatus s) {
 
 namespace {
 
+using detail::Deadline;
+
 IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& data,
-                   const SolveOptions& options);
+                   const SolveOptions& options, const Deadline& deadline);
 
 bool finite(const Vec3& v) { return v.allFinite(); }
 
@@ -250,9 +259,11 @@ void randomise(const IkModel& model, IkData& data, std::mt19937& rng) {
 
 IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
                const SolveOptions& options) {
-  IkResult result = solveOnce(model, tasks, data, options);
+  const Deadline deadline(options);
+  const bool budgeted = deadline.active();
+  IkResult result = solveOnce(model, tasks, data, options, deadline);
   if (result.status == IkStatus::InvalidInput || result.status == IkStatus::Reached ||
-      options.restarts <= 0)
+      (options.restarts <= 0 && !budgeted) || deadline.passed())
     return result;
   // Restarts from random in-limit poses (limits make local minima); the best result is kept,
   // compared level by level.
@@ -261,9 +272,10 @@ IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
   IkResult best = result;
   int iterations = result.iterations;
   std::mt19937 rng(20051115);
-  for (int r = 0; r < options.restarts; ++r) {
+  for (int r = 0; budgeted || r < options.restarts; ++r) {
+    if (deadline.passed()) break;
     randomise(model, data, rng);
-    IkResult trial = solveOnce(model, tasks, data, options);
+    IkResult trial = solveOnce(model, tasks, data, options, deadline);
     iterations += trial.iterations;
     std::vector<double>& errors = levelErrors(tasks, data, trial.residuals, data.levelError);
     if (trial.status == IkStatus::Reached || worse(bestErrors, errors)) {
@@ -282,11 +294,16 @@ IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
 namespace {
 
 IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& data,
-                   const SolveOptions& options) {
+                   const SolveOptions& options, const Deadline& deadline) {
   IkResult result;
   result.message = validate(model, tasks, data, options);
   if (!result.message.empty()) return result;
   const Method method = options.method;
+  if (method == Method::Lm) {
+    result = detail::solveLevenbergMarquardt(model, tasks, data, options, deadline);
+    result.status = statusOf(tasks, result.residuals);
+    return result;
+  }
   prepare(model, tasks, data, method == Method::Prioritized);
   result.residuals.resize(tasks.size());
   const int maxIterations =
@@ -334,11 +351,14 @@ IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& da
     const bool stalled = it >= window && old - total <= options.stallTolerance * (1 + old);
     history[static_cast<std::size_t>(it % window)] = total;
     if ((hardReached && (!hasPosture || stalled)) || stalled || it >= maxIterations) break;
+    if (deadline.passed()) break;
     if (jacobianMethod) {
       levelErrors(tasks, data, result.residuals, data.backupLevelError);
       saveState(data, data.backup);
     }
     switch (method) {
+      case Method::Lm:  // handled above
+        break;
       case Method::Moment:
         detail::momentSweep(model, tasks, data, momentGain);
         break;
