@@ -185,7 +185,6 @@ EditResult editClip(const Humanoid& h, const anim::Clip& clip,
       }
     std::vector<Frame> full(constraints.size());
     std::vector<double> weights(constraints.size(), 0);
-    computeGlobals(h, original, g);
     tasks.clear();
     for (std::size_t c = 0; c < constraints.size(); ++c) {
       const EditConstraint& k = constraints[c];

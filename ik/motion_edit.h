@@ -10,8 +10,10 @@
 //      exp(−returnRate·dt) (so an edit fades away once its constraints do) and the root's by
 //      exp(−rootReturnRate·dt);
 //   3. each active constraint becomes a task whose target is blended from where the body point
-//      is in O_f to the constraint's target by its fade weight w ∈ [0, 1] (smoothstep of the
-//      fade-in after `start` and fade-out before `end`); the tasks are solved (prioritized IK,
+//      is in the warm start (the edited motion carried on, not the original: a released plant
+//      lets the foot go from where the edit put it) to the constraint's target by its fade
+//      weight w ∈ [0, 1] (smoothstep of the fade-in after `start` and fade-out before `end`);
+//      the tasks are solved (prioritized IK,
 //      Baerlocher–Boulic: a priority-2 constraint never disturbs a priority-1 one) from the
 //      warm start;
 //   4. no popping: every joint's rotation changes by at most maxJointSpeed·dt from E_{f−1}
