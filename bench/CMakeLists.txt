@@ -22,3 +22,8 @@ add_executable(fk_skin fk_skin.cpp)
 target_link_libraries(fk_skin PRIVATE hanim::core benchmark::benchmark)
 target_include_directories(fk_skin PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fk_skin PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# bench/motion_edit: a 500-frame clip edited with 3 constraints (feet planted, hand on a path).
+add_executable(motion_edit motion_edit.cpp)
+target_link_libraries(motion_edit PRIVATE hanim::core benchmark::benchmark)
+target_include_directories(motion_edit PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(motion_edit PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
