@@ -45,3 +45,9 @@ if(orocos_kdl_FOUND)
 else()
   message(STATUS "hanim: Orocos KDL not found, bench/ik_vs_kdl is not built")
 endif()
+
+# bench/motion_edit: a 500-frame clip edited with 3 constraints (feet planted, hand on a path).
+add_executable(motion_edit motion_edit.cpp)
+target_link_libraries(motion_edit PRIVATE hanim::core benchmark::benchmark)
+target_include_directories(motion_edit PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(motion_edit PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
