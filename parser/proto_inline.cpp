@@ -48,11 +48,14 @@ class Inliner {
       if (!n->def.empty()) defs_.insert(n->def);
     });
     for (std::size_t i = 0; i < scene_.body.statements.size(); ++i) {
-      NodePtr* slot = std::get_if<NodePtr>(&scene_.body.statements[i]);
+      const NodePtr* slot = std::get_if<NodePtr>(&scene_.body.statements[i]);
       if (!slot || !*slot) continue;
-      const bool wasInstance = (*slot)->proto != nullptr;
-      process(*slot, 0);
-      if (!*slot && wasInstance) {
+      // A copy: inlining appends ROUTEs to the statements, which may move them.
+      NodePtr node = *slot;
+      const bool wasInstance = node->proto != nullptr;
+      process(node, 0);
+      scene_.body.statements[i] = node;
+      if (!node && wasInstance) {
         scene_.body.statements.erase(scene_.body.statements.begin() + static_cast<long>(i));
         --i;
       }
