@@ -208,7 +208,16 @@ class Converter {
     n.unknownType = false;
     n.fields.clear();
     std::vector<NodePtr> extras;
-    for (Field& f : given) place(n, kind, decl, std::move(f), extras);
+    std::string humanoidVersion;
+    for (Field& f : given) {
+      // Not an X3D field: X3D 4 spells it as an `info` entry (merged once info is placed).
+      if (kind == HAnimKind::Humanoid && f.name == "humanoidVersion") {
+        if (!f.value.strings.empty()) humanoidVersion = f.value.strings[0];
+        continue;
+      }
+      place(n, kind, decl, std::move(f), extras);
+    }
+    if (!humanoidVersion.empty()) addInfo(n, "humanoidVersion", humanoidVersion);
     for (parser::IsConnection& c : n.is)
       if (c.nodeField == "humanoidBody") c.nodeField = "skeleton";
     if (!extras.empty()) {
@@ -247,6 +256,18 @@ class Converter {
     }
   }
 
+  static void addInfo(Node& n, const std::string& key, const std::string& value) {
+    Field* info = n.field("info");
+    if (!info) {
+      n.fields.push_back(Field{"info", {}, {}});
+      info = &n.fields.back();
+      info->value.type = FieldType::MFString;
+    }
+    for (const std::string& s : info->value.strings)
+      if (s.starts_with(key + "=")) return;
+    info->value.strings.push_back(key + "=" + value);
+  }
+
   static std::string mappedName(HAnimKind kind, const std::string& name) {
     if (kind == HAnimKind::Humanoid && name == "humanoidBody") return "skeleton";
     return name;
@@ -255,19 +276,6 @@ class Converter {
   void place(Node& n, HAnimKind kind, const ProtoDecl& decl, Field f,
              std::vector<NodePtr>& extras) {
     if (kind == HAnimKind::Humanoid && f.name == "version") return;  // set from the content
-    if (kind == HAnimKind::Humanoid && f.name == "humanoidVersion") {
-      if (f.value.strings.empty() || f.value.strings[0].empty()) return;
-      Field* info = n.field("info");
-      if (!info) {
-        n.fields.push_back(Field{"info", {}, f.loc});
-        info = &n.fields.back();
-        info->value.type = FieldType::MFString;
-      }
-      for (const std::string& s : info->value.strings)
-        if (s.starts_with("humanoidVersion=")) return;
-      info->value.strings.push_back("humanoidVersion=" + f.value.strings[0]);
-      return;
-    }
     const std::string target = mappedName(kind, f.name);
     const parser::FieldInfo* fi = valueField(*n.info, target);
     if (fi && retype(f.value, fi->type)) {
