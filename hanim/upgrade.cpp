@@ -7,6 +7,7 @@
 #include "hanim/checks.h"
 #include "hanim/detail/upgrade_steps.h"
 #include "hanim/humanoid.h"
+#include "hanim/x3d4_export.h"
 #include "parser/node_table.h"
 #include "parser/proto_inline.h"
 
@@ -187,14 +188,14 @@ class ContentRules {
   }
 };
 
-// Per humanoid: version 2.0 and the LOA of the content (or the one asked for).
+// Per humanoid: the LOA of the content (or the one asked for). The version goes with
+// prepareForX3d4: X3D 4.0 allows only "2.0", its default.
 void setVersionAndLoa(parser::Scene& scene, const UpgradeOptions& options, UpgradeReport& report,
                       parser::Diagnostics& diags) {
   Result<std::vector<Humanoid>> built = buildHumanoids(scene);
   for (const Humanoid& h : built.value) {
     Node& n = *h.origin.node;
     if (!n.info) continue;  // a PROTO humanoid that was not converted
-    detail::setStringField(n, "version", "2.0");
     const int content = actualLoa(h);
     const int loa = options.loa >= 0 ? options.loa : content;
     if (options.loa > content)
@@ -210,24 +211,6 @@ void setVersionAndLoa(parser::Scene& scene, const UpgradeOptions& options, Upgra
     }
     report.loa.push_back(loa);
   }
-}
-
-// TEMPORARY until x3d4_export.h (prepareForX3d4, branch web) is on main: the X3D 4.0 header
-// with the HAnim component. Delete this function and call prepareForX3d4 instead.
-void provisionalX3d4Header(parser::Scene& scene) {
-  scene.version = "4.0";
-  if (scene.encoding == parser::Encoding::Vrml97) scene.encoding = parser::Encoding::Xml;
-  if (scene.profile.empty()) scene.profile = "Immersive";
-  bool motion = false;
-  parser::forEachNode(scene.body, [&](const NodePtr& n) { motion |= n->type == "HAnimMotion"; });
-  bool found = false;
-  for (parser::Component& c : scene.components)
-    if (c.name == "H-Anim" || c.name == "HAnim") {
-      c.name = "HAnim";
-      c.level = std::max(c.level, motion ? 2 : 1);
-      found = true;
-    }
-  if (!found) scene.components.push_back({"HAnim", motion ? 2 : 1, {}});
 }
 
 }  // namespace upgrade_impl
@@ -250,7 +233,9 @@ UpgradeReport upgradeScene(parser::Scene& scene, const UpgradeOptions& options,
   }
   upgrade_impl::ContentRules(scene, report, diagnostics).run();
   upgrade_impl::setVersionAndLoa(scene, options, report, diagnostics);
-  upgrade_impl::provisionalX3d4Header(scene);
+  X3d4ExportReport web = prepareForX3d4(scene, diagnostics);
+  report.x3d4 = web.ok;
+  if (scene.encoding == parser::Encoding::Vrml97) scene.encoding = parser::Encoding::Xml;
   return report;
 }
 

@@ -22,8 +22,10 @@
 //      lists sites there); children of an HAnimJoint other than joints, segments and PROTO
 //      instances move into the joint's only HAnimSegment (same coordinate system), an
 //      HAnimDisplacer into `displacers`.
-//   5. Per humanoid: `version` "2.0" and `loa` from the joint set (checks.h actualLoa), or the
-//      one asked for; then the web export rules (x3d4_export.h prepareForX3d4).
+//   5. Per humanoid: `loa` from the joint set (checks.h actualLoa), or the one asked for; then
+//      the web export rules (x3d4_export.h prepareForX3d4: unique DEFs, filled joints /
+//      segments / sites lists, no defaults, so no `version` either since X3D 4.0 allows only
+//      its default "2.0"; the X3D 4.0 header with the HAnim component).
 // Diagnostics: warnings (located at the node, field or ROUTE) for everything that cannot be
 // expressed or was changed in a way a reader should know: "proto-field-as-metadata",
 // "proto-field-dropped", "proto-body-dropped", "proto-not-hanim", "name-kept", "name-changed",
@@ -63,6 +65,7 @@ struct UpgradeReport {
   int defsRenamed = 0, routesRewritten = 0;
   int viewpointsWrapped = 0, childrenMoved = 0, metadataFields = 0;
   std::vector<int> loa;  // per humanoid, as written
+  bool x3d4 = false;     // prepareForX3d4 ran (false: a PROTO humanoid was left)
 };
 
 // Upgrades `scene` in place (see above). The scene's version becomes 4.0.

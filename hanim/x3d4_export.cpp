@@ -291,6 +291,9 @@ int removeDefaults(Node& n) {
   std::size_t before = n.fields.size();
   std::erase_if(n.fields, [&](const Field& f) {
     if (humanoid && f.name == "version") return true;  // X3D 4 allows only HAnim "2.0"
+    // "0 0 0" is X3D 4.0's llimit/ulimit default, but readers following X3D 3.3 (ours:
+    // hanim/humanoid.h, X_ITE) read an absent limit as "no limit", so a locked axis would open.
+    if (info->name == "HAnimJoint" && (f.name == "llimit" || f.name == "ulimit")) return false;
     const parser::FieldInfo* fi = info->findField(f.name);
     if (!fi || fi->name != f.name || f.value.type != fi->type) return false;
     if (parser::isNodeType(fi->type)) return f.value.nodes.empty();

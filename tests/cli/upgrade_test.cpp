@@ -14,6 +14,7 @@
 #include "parser/read.h"
 #include "tests/support/paths.h"
 #include "tests/support/run_command.h"
+#include "tests/support/xite_run.h"
 
 using hanim::test::runHanim;
 using hanim::test::shellQuote;
@@ -61,11 +62,6 @@ std::vector<std::string> upgradeAll(const fs::path& dir) {
 }
 
 bool haveXmllint() { return std::system("command -v xmllint >/dev/null 2>&1") == 0; }
-bool haveXite() {
-  return std::system("command -v node >/dev/null 2>&1") == 0 &&
-         fs::exists(hanim::test::sourceDir() / "web/xite/node_modules/x_ite-node");
-}
-
 // xmllint's schema errors for `file` (empty when it validates).
 std::vector<std::string> schemaErrors(const std::string& file) {
   const fs::path xsd = hanim::test::sharedDir() / "reference/x3d-schema/x3d-4.0.xsd";
@@ -78,27 +74,6 @@ std::vector<std::string> schemaErrors(const std::string& file) {
     if (std::strstr(line, "validity error")) errors.emplace_back(line);
   if (p) ::pclose(p);
   return errors;
-}
-
-std::vector<nlohmann::json> runXite(const std::vector<std::string>& files,
-                                    const std::vector<double>& times) {
-  std::string cmd =
-      "node " + shellQuote((hanim::test::sourceDir() / "web/xite/inspect.js").string());
-  for (double t : times) cmd += " --time " + std::to_string(t);
-  for (const std::string& f : files) cmd += " " + shellQuote(f);
-  cmd += " 2>/dev/null";
-  std::vector<nlohmann::json> out;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return out;
-  std::string text;
-  char buf[65536];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) text.append(buf, n);
-  ::pclose(p);
-  std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);)
-    if (!line.empty()) out.push_back(nlohmann::json::parse(line, nullptr, false));
-  return out;
 }
 
 // Largest distance between X_ITE's joint centres and ours (by DEF), over `joints`.
@@ -179,15 +154,8 @@ TEST_SUITE("cli") {
     for (std::size_t i = 0; i < files.size(); ++i) {
       INFO(kInputs[i].file);
       std::vector<std::string> errors = schemaErrors(files[i]);
-      // gunner and sample1 DEF a name twice in the source (gunner_l_pupil_pos, ARM_APP7): XML IDs
-      // must be unique. Making DEFs unique is prepareForX3d4's (x3d4_export.h, branch web) job;
-      // until it runs here, those duplicate-ID errors are the only ones allowed.
-      const std::string name = kInputs[i].file;
-      if (name == "freewrl/gunner.wrl" || name == "openhrp3/sample1.wrl")
-        std::erase_if(errors, [](const std::string& e) {
-          return e.find("attribute 'DEF'") != std::string::npos &&
-                 e.find("xs:ID") != std::string::npos;
-        });
+      // gunner and sample1 DEF a name twice in the source (gunner_l_pupil_pos, ARM_APP7);
+      // prepareForX3d4 makes XML IDs unique.
       for (const std::string& e : errors) INFO(e);
       CHECK(errors.empty());
     }
@@ -195,14 +163,14 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("X_ITE loads every upgraded file without errors; its joint centres are ours") {
-    if (!hanim::test::haveShared() || !haveXite()) {
+    if (!hanim::test::haveShared() || !hanim::test::haveXite()) {
       MESSAGE("../shared or web/xite (scripts/setup-web) is missing: skipped");
       return;
     }
     const fs::path dir = tempDir();
     const std::vector<std::string> files = upgradeAll(dir);
     const std::vector<double> times = {0.5, 1.3};
-    const std::vector<nlohmann::json> xite = runXite(files, times);
+    const std::vector<nlohmann::json> xite = hanim::test::runXiteInspect(files, times);
     REQUIRE(xite.size() == files.size());
     for (std::size_t i = 0; i < files.size(); ++i) {
       INFO(kInputs[i].file);

@@ -143,7 +143,9 @@ void run(const std::filesystem::path& file, std::size_t clips, const UpgradeOpti
   Result<Humanoid> a = buildHumanoid(u.original.scene);
   Result<Humanoid> b = buildHumanoid(u.upgraded.scene);
   REQUIRE(b.ok());
-  CHECK(b.value.version == "2.0");
+  // "2.0" is the only version X3D 4.0 allows, and its default: prepareForX3d4 leaves it out.
+  CHECK(b.value.version.empty());
+  CHECK(b.value.origin.node->field("version") == nullptr);
   compareHumanoids(a.value, b.value, opts.names == UpgradeNames::Standard2019);
   compareClips(u.original.scene, a.value, u.upgraded.scene, b.value, clips);
   compareChecks(a.value, u.original.scene, b.value, u.upgraded.scene,

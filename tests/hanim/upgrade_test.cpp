@@ -116,7 +116,7 @@ TEST_SUITE("hanim") {
     CHECK(hum->field("humanoidBody") == nullptr);
     REQUIRE(hum->field("skeleton"));
     CHECK(hum->field("skeleton")->value.nodes.size() == 1);
-    CHECK(str(*hum, "version") == "2.0");
+    CHECK(hum->field("version") == nullptr);  // X3D 4.0 allows only "2.0", its default
     // humanoidVersion is not an X3D field: it joins `info` as X3D 4 spells it.
     CHECK(hum->field("info")->value.strings ==
           std::vector<std::string>{"authorName=A", "humanoidVersion=v7"});
