@@ -62,16 +62,25 @@ std::vector<std::string> upgradeAll(const fs::path& dir) {
 }
 
 bool haveXmllint() { return std::system("command -v xmllint >/dev/null 2>&1") == 0; }
-// xmllint's schema errors for `file` (empty when it validates).
-std::vector<std::string> schemaErrors(const std::string& file) {
+// xmllint's schema errors, per file (one run: loading the schema is the slow part); a file
+// that validates gets xmllint's own "FILE validates" line instead.
+std::vector<std::vector<std::string>> schemaErrors(const std::vector<std::string>& files) {
   const fs::path xsd = hanim::test::sharedDir() / "reference/x3d-schema/x3d-4.0.xsd";
-  const std::string cmd = "xmllint --noout --nonet --schema " + shellQuote(xsd.string()) + " " +
-                          shellQuote(file) + " 2>&1";
-  std::vector<std::string> errors;
+  std::string cmd = "xmllint --noout --nonet --schema " + shellQuote(xsd.string());
+  for (const std::string& f : files) cmd += " " + shellQuote(f);
+  cmd += " 2>&1";
+  std::vector<std::vector<std::string>> errors(files.size());
   FILE* p = ::popen(cmd.c_str(), "r");
   char line[4096];
-  while (p && std::fgets(line, sizeof line, p))
-    if (std::strstr(line, "validity error")) errors.emplace_back(line);
+  while (p && std::fgets(line, sizeof line, p)) {
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      const std::string_view l(line);
+      if (l == files[i] + " validates\n")
+        errors[i].emplace_back("validates");
+      else if (l.starts_with(files[i] + ":") && l.find("validity error") != l.npos)
+        errors[i].emplace_back(line);
+    }
+  }
   if (p) ::pclose(p);
   return errors;
 }
@@ -151,18 +160,19 @@ TEST_SUITE("cli") {
     }
     const fs::path dir = tempDir();
     const std::vector<std::string> files = upgradeAll(dir);
+    const std::vector<std::vector<std::string>> all = schemaErrors(files);
     for (std::size_t i = 0; i < files.size(); ++i) {
       INFO(kInputs[i].file);
-      std::vector<std::string> errors = schemaErrors(files[i]);
       // gunner and sample1 DEF a name twice in the source (gunner_l_pupil_pos, ARM_APP7);
       // prepareForX3d4 makes XML IDs unique.
+      const std::vector<std::string>& errors = all[i];
       for (const std::string& e : errors) INFO(e);
-      CHECK(errors.empty());
+      CHECK(errors == std::vector<std::string>{"validates"});
     }
     fs::remove_all(dir);
   }
 
-  TEST_CASE("X_ITE loads every upgraded file without errors; its joint centres are ours") {
+  TEST_CASE("X_ITE loads every upgraded file without errors and its joint centres are ours") {
     if (!hanim::test::haveShared() || !hanim::test::haveXite()) {
       MESSAGE("../shared or web/xite (scripts/setup-web) is missing: skipped");
       return;

@@ -195,7 +195,7 @@ TEST_SUITE("hanim") {
     CHECK(d.report.renamed.empty());
   }
 
-  TEST_CASE("Viewpoints are wrapped in HAnimSites; stray joint children move into the segment") {
+  TEST_CASE("Viewpoints are wrapped in HAnimSites and stray joint children move into the segment") {
     Done d = upgradeText(kScene);
     const parser::Scene& s = d.read.scene;
     const parser::NodePtr site = byDef(s, "HUM")->field("viewpoints")->value.nodes.at(0);
@@ -257,7 +257,7 @@ DEF J Joint { angle 1 })";
     CHECK(w->loc.line == 2);
   }
 
-  TEST_CASE("What a PROTO body adds to a joint is reported as lost; names become NMTOKENs") {
+  TEST_CASE("What a PROTO body adds to a joint is reported as lost and names become NMTOKENs") {
     const std::string text = R"(#VRML V2.0 utf8
 PROTO Joint [ exposedField SFString name "" exposedField MFNode children [] ]
 { Transform { children [ Shape { geometry Sphere { radius 0.01 } } Group { children IS children } ] } }
