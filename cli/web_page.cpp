@@ -216,6 +216,7 @@ std::string webPageHtml(std::string_view x3dXml, std::string_view title) {
   std::string out;
   out += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   out += "<meta name=\"generator\" content=\"hanim export\">\n";
+  out += "<link rel=\"icon\" href=\"data:,\">\n";  // no favicon.ico request
   out += "<title>" + htmlEscape(title) + "</title>\n";
   out +=
       "<style>html,body{margin:0;height:100%;background:#000}"

@@ -42,3 +42,21 @@ if(HANIM_NODE)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties("web: x_ite harness" PROPERTIES TIMEOUT 600)
 endif()
+
+# Browser and corpus checks of `hanim export` (web/browser: Debian's chromium through
+# playwright-core; web/xite: X_ITE in Node). Each script runs one browser (or one X_ITE) for
+# all its files, and exits 77 (SKIP) with a message when chromium, node_modules or the corpus
+# is missing. RUN_SERIAL: Chromium is heavy on a 2-core machine.
+if(HANIM_NODE)
+  foreach(check xite_exports html_page x3dom_exports)
+    add_test(NAME "web: browser ${check}"
+             COMMAND ${HANIM_NODE} web/browser/test/${check}.js $<TARGET_FILE:hanim>
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties("web: browser ${check}" PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77
+                         RUN_SERIAL TRUE)
+  endforeach()
+  add_test(NAME "web: x_ite corpus exports"
+           COMMAND ${HANIM_NODE} web/xite/corpus_exports.js $<TARGET_FILE:hanim>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("web: x_ite corpus exports" PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+endif()

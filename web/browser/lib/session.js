@@ -114,10 +114,13 @@ async function openInX3dom(browser, base, x3dUrl) {
   await offline(page, base);
   await page.goto(`${base}/page/x3dom.html?url=${encodeURIComponent(x3dUrl)}`);
   const state = await page
-    .waitForFunction(() => document.documentElement.dataset.hanim, null, { timeout: 120000 })
+    .waitForFunction(() => document.documentElement.dataset.hanim, null, { timeout: 60000 })
     .then((h) => h.jsonValue())
     .catch(() => "timeout");
-  return { page, log, state };
+  // X3DOM's own log (x3dom.debug, shown with showLog): one paragraph per message.
+  const x3domLog = await page.evaluate(() =>
+    Array.from(x3dom?.debug?.logContainer?.querySelectorAll("p") ?? []).map((p) => ({ color: p.style.color, text: p.textContent })));
+  return { page, log, state, x3domLog };
 }
 
 // The pages the checks open (written to a temporary folder served under /page/).
@@ -133,13 +136,18 @@ function pagesDir() {
     `<!DOCTYPE html><html><head><meta charset="utf-8"><link rel="icon" href="data:,">
 <script src="/x3dom/x3dom.js"></script>
 <link rel="stylesheet" href="/x3dom/x3dom.css"></head><body>
-<x3d width="640px" height="480px"><scene><inline id="model" nameSpaceName="m"></inline></scene></x3d>
+<x3d width="640px" height="480px" showLog="true"><scene><inline id="model" nameSpaceName="m"></inline></scene></x3d>
 <script>
 const url = new URLSearchParams(location.search).get("url");
 const inline = document.getElementById("model");
-inline.addEventListener("load", () => { document.documentElement.dataset.hanim = "loaded"; });
-inline.addEventListener("error", () => { document.documentElement.dataset.hanim = "error"; });
 inline.setAttribute("url", url);
+// X3DOM puts the loaded scene's elements under the <inline>: loaded when they are there.
+const timer = setInterval(() => {
+  if (inline.querySelector("*")) {
+    clearInterval(timer);
+    document.documentElement.dataset.hanim = "loaded";
+  }
+}, 100);
 </script></body></html>\n`);
   return dir;
 }
