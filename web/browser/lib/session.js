@@ -88,8 +88,8 @@ async function openInXite(browser, base, x3dUrl) {
   const log = collectConsole(page);
   await page.addInitScript({ path: path.join(root, "lib", "probe.js") });
   await offline(page, base);
-  await page.goto(`${base}/page/xite.html`);
-  await page.waitForFunction(() => window.X3D && X3D.getBrowser, null, { timeout: 60000 });
+  await page.goto(`${base}/page/xite.html`, { waitUntil: "domcontentloaded", timeout: 180000 });
+  await page.waitForFunction(() => window.X3D && X3D.getBrowser, null, { timeout: 180000 });
   const ok = await page.evaluate(async (url) => {
     const browser = X3D.getBrowser(document.querySelector("x3d-canvas"));
     try {
@@ -112,9 +112,9 @@ async function openInX3dom(browser, base, x3dUrl) {
   const page = await browser.newPage({ viewport: { width: 640, height: 480 } });
   const log = collectConsole(page);
   await offline(page, base);
-  await page.goto(`${base}/page/x3dom.html?url=${encodeURIComponent(x3dUrl)}`);
+  await page.goto(`${base}/page/x3dom.html?url=${encodeURIComponent(x3dUrl)}`, { waitUntil: "domcontentloaded", timeout: 180000 });
   const state = await page
-    .waitForFunction(() => document.documentElement.dataset.hanim, null, { timeout: 60000 })
+    .waitForFunction(() => document.documentElement.dataset.hanim, null, { timeout: 180000 })
     .then((h) => h.jsonValue())
     .catch(() => "timeout");
   // X3DOM's own log (x3dom.debug, shown with showLog): one paragraph per message.

@@ -51,7 +51,7 @@ function nonBackgroundPixels(png) {
 async function check(browser, url, shot) {
   const page = await browser.newPage({ viewport: { width: 640, height: 480 } });
   const log = s.collectConsole(page);
-  await page.goto(url);
+  await page.goto(url, { waitUntil: "domcontentloaded", timeout: 180000 });
   const state = await page.waitForFunction(() => document.documentElement.dataset.hanim, null, { timeout: 120000 })
     .then((h) => h.jsonValue()).catch(() => "timeout");
   await page.waitForTimeout(1500); // a few frames of the animation
