@@ -8,6 +8,7 @@
 #include "anim/sample.h"
 #include "anim/scene_animation.h"
 #include "cli/commands.h"
+#include "cli/output_file.h"
 #include "cli/viewer_input.h"
 #include "viewer/coin_humanoid.h"
 #include "viewer/contact_sheet.h"
@@ -18,7 +19,8 @@ namespace hanim::cli {
 namespace {
 
 struct Opts {
-  std::string file, out, pose, size = "480x640", camera = "front", clip;
+  std::string file, pose, size = "480x640", camera = "front", clip;
+  OutputPath out;
   double time = -1;
   int frames = 0;
   bool skeleton = false;
@@ -42,6 +44,7 @@ int run(const Opts& o) {
     std::cerr << "hanim render: error: --frames must be between 1 and 400\n";
     return kExitUnreadable;
   }
+  if (!checkOutput(o.out, {o.file, o.pose}, std::cerr)) return kExitErrors;
   ViewerInput input;
   if (const int code = loadViewerInput("render", o.file, o.pose, input); code >= 0) return code;
 
@@ -72,29 +75,29 @@ int run(const Opts& o) {
   options.camera = *camera;
   if (o.skeleton) options.skeleton = true;
   // One picture at --time (or the authored pose), or --frames pictures evenly spaced over the
-  // longest clip, first and last frame included, laid out as a contact sheet.
+  // longest clip, first and last frame included, laid out as a contact sheet. The frames share
+  // one camera, fitted to the figure over all of them, so the motion shows across the tiles.
   const int count = o.frames > 0 ? o.frames : 1;
-  std::vector<viewer::Image> images;
+  std::vector<Pose> poses;
   for (int i = 0; i < count; ++i) {
     Pose pose = input.pose;
     double t = o.time >= 0 ? o.time : 0;
     if (o.frames > 1) t = duration * i / (count - 1);
     if (animate)
       for (const anim::Clip& c : clips) anim::sampleClip(input.humanoid, c, t, pose);
-    coin.update(pose);
-    viewer::RenderResult render = viewer::renderHumanoid(coin, options);
-    if (!render.ok()) {
-      std::cerr << "hanim render: error: " << render.error << '\n';
-      return kExitErrors;
-    }
-    images.push_back(std::move(render.image));
+    poses.push_back(std::move(pose));
   }
-  const viewer::Image picture = count == 1 ? images[0] : viewer::contactSheet(images);
-  if (const std::string error = viewer::writePng(picture, o.out); !error.empty()) {
+  viewer::PosesRender render = viewer::renderPoses(coin, poses, options);
+  if (!render.ok()) {
+    std::cerr << "hanim render: error: " << render.error << '\n';
+    return kExitErrors;
+  }
+  const viewer::Image picture = count == 1 ? render.images[0] : viewer::contactSheet(render.images);
+  if (const std::string error = viewer::writePng(picture, o.out.path); !error.empty()) {
     std::cerr << "hanim render: error: " << error << '\n';
     return kExitErrors;
   }
-  std::cout << "wrote " << o.out << " (" << picture.width << "x" << picture.height << ", "
+  std::cout << "wrote " << o.out.path << " (" << picture.width << "x" << picture.height << ", "
             << o.camera << " camera";
   if (count > 1) std::cout << ", " << count << " frames over " << duration << " s";
   std::cout << ")\n";
@@ -106,7 +109,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   CLI::App* cmd =
       app.add_subcommand("render", "Draw the humanoid into a PNG, headless (no display needed)");
   cmd->add_option("FILE", opts->file, "Input file (.wrl .x3dv .x3d, gzip too)")->required();
-  cmd->add_option("-o,--output", opts->out, "Output PNG")->required();
+  addOutputOptions(cmd, opts->out, "Output PNG");
   cmd->add_option("--pose", opts->pose,
                   "POSE.json: {\"rotations\": {\"JOINT\": [x, y, z, angle]}, "
                   "\"translations\": {\"JOINT\": [x, y, z]}}");

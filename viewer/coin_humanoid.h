@@ -8,7 +8,8 @@
 //   │   │   the joint's own non-H-Anim children, then per segment / site with geometry a
 //   │   │   SoSeparator with the fixed offset (a second SoMatrixTransform) and the geometry
 //   │   ├─ sites relative to the humanoid, under the humanoid matrix
-//   │   └─ skin: the Humanoid's skin Shapes under the humanoid matrix
+//   │   └─ skin: the Humanoid's skin Shapes under the humanoid matrix; update() writes the
+//   │      skinned skinCoord points (and skinNormal vectors) into their shared Coordinate
 //   └─ overlay (SoSwitch): the skeleton (a sphere per joint centre, a cylinder per bone) and a
 //      small cube per site. Shown by default only when the file has no geometry.
 #pragma once
@@ -22,6 +23,7 @@
 #include "hanim/forward_kinematics.h"
 #include "hanim/humanoid.h"
 #include "hanim/pose.h"
+#include "hanim/skin.h"
 #include "parser/scene.h"
 
 class SoMatrixTransform;
@@ -29,6 +31,7 @@ class SoNode;
 class SoSeparator;
 class SoSwitch;
 class SoVRMLCoordinate;
+class SoVRMLNormal;
 
 namespace hanim::viewer {
 
@@ -44,6 +47,7 @@ struct CoinHumanoidStats {
   int segmentShapes = 0;  // Shape nodes drawn from segments, sites and joints' own children
   int skinShapes = 0;     // Shape nodes drawn from the Humanoid's skin field
   int texturesLoaded = 0;
+  int skinVertices = 0;  // skinCoord points moved by skinning each update (0: none / static)
   std::vector<std::string> missingTextures;  // urls not found locally or not PNG
   std::vector<std::string> skippedTypes;     // node types met but not drawn (Text, ...)
 };
@@ -94,7 +98,8 @@ class CoinHumanoid {
   void build(const parser::Scene& scene);
   void buildOverlay();
   void collectViewpoints(const parser::Scene& scene);
-  // The skin follows the pose once hanim/skin.h lands on main; until then it stays at rest.
+  void bindSkinMesh(const std::string& file);
+  // Linear blend skinning (hanim/skin.h) of skinCoord / skinNormal from globals_.joints.
   void updateSkin();
 
   Humanoid humanoid_;
@@ -108,6 +113,11 @@ class CoinHumanoid {
   SoMatrixTransform* humanoidTransform_ = nullptr;  // for sites relative to the humanoid
   SoMatrixTransform* skinTransform_ = nullptr;
   SoVRMLCoordinate* skinCoordinate_ = nullptr;  // the Coordinate shared with skinCoord, if drawn
+  SoVRMLNormal* skinNormal_ = nullptr;          // the Normal shared with skinNormal, if drawn
+  SkinBinding skinBinding_;
+  SkinMatrices skinMatrices_;
+  std::vector<Vec3> skinRestPoints_, skinRestNormals_, skinPoints_, skinNormals_;
+  std::vector<std::string> skinWarnings_;
   std::vector<SoMatrixTransform*> jointTransforms_;
   std::vector<SoSeparator*> jointSeparators_;
   std::vector<SoNode*> jointMarkers_;    // SoTranslation per joint centre

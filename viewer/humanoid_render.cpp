@@ -114,10 +114,11 @@ RenderResult renderHumanoid(CoinHumanoid& humanoid, const HumanoidRenderOptions&
                                   static_cast<short>(options.height));
   RenderResult result;
   std::string error;
-  SoPerspectiveCamera* camera = options.width > 0 && options.height > 0
-                                    ? makeCamera(options.camera, humanoid.boundingBox(), viewport,
-                                                 humanoid.viewpoints(), &error)
-                                    : nullptr;
+  SoPerspectiveCamera* camera =
+      options.width > 0 && options.height > 0
+          ? makeCamera(options.camera, options.frame.value_or(humanoid.boundingBox()), viewport,
+                       humanoid.viewpoints(), &error)
+          : nullptr;
   if (!camera) {
     result.error = error.empty() ? "renderHumanoid: image size must be positive" : error;
   } else {
@@ -134,6 +135,35 @@ RenderResult renderHumanoid(CoinHumanoid& humanoid, const HumanoidRenderOptions&
   }
   humanoid.setSkeletonVisible(wasVisible);
   return result;
+}
+
+PosesRender renderPoses(CoinHumanoid& humanoid, const std::vector<Pose>& poses,
+                        const HumanoidRenderOptions& options) {
+  PosesRender out;
+  const bool wasVisible = humanoid.skeletonVisible();
+  humanoid.setSkeletonVisible(options.skeleton.value_or(!humanoid.hasGeometry()));
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (!humanoid.update(poses[i])) {
+      out.error = "renderPoses: pose " + std::to_string(i) + " does not fit the humanoid";
+      break;
+    }
+    out.frame.extendBy(humanoid.boundingBox());
+  }
+  humanoid.setSkeletonVisible(wasVisible);
+  if (!out.ok()) return out;
+  HumanoidRenderOptions one = options;
+  if (!one.frame) one.frame = out.frame;
+  for (const Pose& pose : poses) {
+    humanoid.update(pose);
+    RenderResult render = renderHumanoid(humanoid, one);
+    if (!render.ok()) {
+      out.error = render.error;
+      return out;
+    }
+    out.viewVolume = render.viewVolume;
+    out.images.push_back(std::move(render.image));
+  }
+  return out;
 }
 
 }  // namespace hanim::viewer

@@ -40,10 +40,27 @@ struct HumanoidRenderOptions {
   CameraView camera = CameraView::Front;
   Color background{0.93f, 0.93f, 0.95f};
   std::optional<bool> skeleton;  // the overlay; unset: shown only for files without geometry
+  // Front/Side/Top cameras fit this world box instead of the figure's current bounding box, so
+  // that several pictures share one camera (renderPoses).
+  std::optional<SbBox3f> frame;
 };
 
 // Renders the humanoid as its last update() left it. The result's viewVolume is the camera's,
 // so `project` maps world points (e.g. globals().worldCenters) to pixels of the image.
 RenderResult renderHumanoid(CoinHumanoid& humanoid, const HumanoidRenderOptions& options);
+
+struct PosesRender {
+  std::vector<Image> images;  // one per pose, all seen by the same camera
+  SbBox3f frame;              // the union of the figure's boxes over the poses
+  SbViewVolume viewVolume;    // that camera's, for project()
+  std::string error;
+  bool ok() const { return error.empty(); }
+};
+
+// One picture per pose with one camera for all (unless options.frame is set: fitted to the union
+// of the figure's bounding boxes over the poses), so motion shows as movement across pictures.
+// Poses that do not fit the humanoid are an error. The humanoid is left at the last pose.
+PosesRender renderPoses(CoinHumanoid& humanoid, const std::vector<Pose>& poses,
+                        const HumanoidRenderOptions& options);
 
 }  // namespace hanim::viewer

@@ -174,8 +174,14 @@ RenderResult renderToImage(SoNode* root, const RenderOptions& options) {
     result.addedCamera = true;
   }
   if (!hasLight(root)) {
+    // The light goes first in the graph. Before the graph's own camera the model-view matrix is
+    // the identity, so the light's direction is in eye space: (0, 0, -1) is a headlight for any
+    // camera. (The projection direction there lit only front cameras: a side camera got light
+    // across the picture and drew the figure black.) Our added camera comes before the light,
+    // so there the direction is in world space.
     auto* light = new SoDirectionalLight;
-    light->direction = result.viewVolume.getProjectionDirection();
+    light->direction = result.addedCamera ? result.viewVolume.getProjectionDirection()
+                                          : SbVec3f(0.0f, 0.0f, -1.0f);
     graph->addChild(light);
     result.addedLight = true;
   }

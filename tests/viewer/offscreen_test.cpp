@@ -167,6 +167,30 @@ TEST_CASE("the project overload taking a camera agrees with the rendered view vo
   scene->unref();
 }
 
+TEST_CASE("the added headlight follows the graph's own camera: a side view is lit") {
+  test::initHeadless();
+  // A white cube seen from +X by a camera in the graph (turned 90 degrees about Y, so it looks
+  // down -X) and from +Z. The face towards the camera faces the headlight, so it shows the
+  // material's full diffuse colour (0.8 from the light plus Coin's 0.2 ambient share of the
+  // default ambient colour: about 0.8 to 0.85), not the ambient term alone (about 0.04).
+  for (const bool side : {false, true}) {
+    CAPTURE(side);
+    auto* root = new SoSeparator;
+    auto* camera = new SoPerspectiveCamera;
+    camera->position.setValue(side ? 10.0f : 0.0f, 0.0f, side ? 0.0f : 10.0f);
+    if (side) camera->orientation.setValue(SbRotation(SbVec3f(0, 1, 0), 1.5707963f));
+    root->addChild(camera);
+    root->addChild(new SoCube);
+    const RenderResult r = renderToImage(root, 100, 100, kGrey);
+    REQUIRE(r.ok());
+    CHECK(r.addedLight);
+    const std::uint8_t* centre = r.image.at(50, 50);
+    CHECK(centre[0] >= 190);
+    CHECK(centre[1] >= 190);
+    CHECK(centre[2] >= 190);
+  }
+}
+
 TEST_CASE("an RGBA render is transparent where nothing is drawn") {
   test::initHeadless();
   SoSeparator* sphere = redSphere();

@@ -52,7 +52,7 @@ TEST_CASE("hanim render --pose bends the elbow: the picture widens on the figure
   // +90 degrees about Z swings the left forearm out to +X: the right of a front picture.
   std::ofstream(pose) << R"({"rotations": {"l_elbow": [0, 0, 1, 1.5707963]}})";
   const std::string rest = outPath("cli_rest.png"), bent = outPath("cli_bent.png");
-  const std::string common = " --size 300x400 --camera viewpoint --skeleton";
+  const std::string common = " --size 300x400 --camera viewpoint --skeleton --force";
   REQUIRE(test::runHanim("render models/course_skeleton.wrl -o " + rest + common).exitCode == 0);
   const test::CommandResult r =
       test::runHanim("render models/course_skeleton.wrl -o " + bent + common + " --pose " + pose);
@@ -94,8 +94,8 @@ TEST_CASE("hanim render --time poses the file's animation, --frames lays a clip 
   if (!std::filesystem::exists(kick)) return;
   // The kick clip (Ex_Time) moves the legs: the skeleton overlay moves with it.
   const std::string a = outPath("cli_kick_a.png"), b = outPath("cli_kick_b.png");
-  const std::string base =
-      "render " + test::shellQuote(kick.string()) + " --skeleton --camera side --size 200x300 -o ";
+  const std::string base = "render " + test::shellQuote(kick.string()) +
+                           " --skeleton --camera side --size 200x300 --force -o ";
   const test::CommandResult ra = test::runHanim(base + a + " --time 0.1");
   const test::CommandResult rb = test::runHanim(base + b + " --time 1.0");
   REQUIRE_MESSAGE(ra.exitCode == 0, ra.err);
