@@ -2,6 +2,7 @@
 // render). Skipped when the hanim program has not been built.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -111,6 +112,22 @@ TEST_CASE("hanim render --time poses the file's animation, --frames lays a clip 
   const Image is = readPng(sheet);
   CHECK(is.width == 400);
   CHECK(is.height == 600);
+  // One camera for all tiles: the figure moves across them (a camera fitted per frame would
+  // centre each one). The kick steps forward (+Z): from the side it travels to the right.
+  std::vector<double> centres;
+  for (int tile = 0; tile < 4; ++tile) {
+    Image cell(200, 300, 3);
+    for (int y = 0; y < 300; ++y)
+      for (int x = 0; x < 200; ++x)
+        std::copy_n(is.at((tile % 2) * 200 + x, (tile / 2) * 300 + y), 3, cell.at(x, y));
+    const PixelBox box = foregroundBox(cell, kBackground);
+    REQUIRE(!box.empty());
+    centres.push_back(box.centerX());
+  }
+  INFO("tile centres x ", centres[0], " ", centres[1], " ", centres[2], " ", centres[3]);
+  CHECK(*std::max_element(centres.begin(), centres.end()) -
+            *std::min_element(centres.begin(), centres.end()) >
+        15);
 }
 
 }  // namespace hanim::viewer
