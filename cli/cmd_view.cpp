@@ -35,13 +35,17 @@ int run(const Opts& o) {
 void addViewCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand(
-      "view", "Open the humanoid in a window: joint tree, one slider per DOF, save the pose");
+      "view",
+      "Open the humanoid in a window: joint tree, one slider per DOF, clip playback, drag a joint "
+      "or site (IK follows, feet optionally fixed), save the pose or keys as an animation");
   cmd->add_option("FILE", opts->file, "Input file (.wrl .x3dv .x3d, gzip too)")->required();
   cmd->add_option("--pose", opts->pose, "Start from this POSE.json");
   cmd->add_flag("--skeleton", opts->skeleton, "Draw the skeleton over the geometry");
   cmd->add_option("--test-script", opts->testScript,
-                  "Run these commands and quit (select JOINT, set x|y|z DEG, wait MS, "
-                  "screenshot PNG, save JSON, quit); also $HANIM_VIEW_TEST_SCRIPT");
+                  "Run these commands and quit (select NAME, set x|y|z DEG, clip NAME, play, "
+                  "pause, time S, loop on|off, feet on|off, drag X Y Z, key, wait MS, "
+                  "screenshot PNG, save JSON, save-animation X3D, quit; see "
+                  "viewer/humanoid_window.h); also $HANIM_VIEW_TEST_SCRIPT");
   cmd->callback([opts, &exitCode] { exitCode = run(*opts); });
 }
 

@@ -1,5 +1,5 @@
 // Reading scenes for the animation tests: inline text (encoding by its first character) and
-// model files (readScene, which resolves local EXTERNPROTOs).
+// model files (tests/support/model_files.h).
 #pragma once
 
 #include <doctest/doctest.h>
@@ -9,6 +9,7 @@
 
 #include "hanim/humanoid.h"
 #include "parser/read.h"
+#include "tests/support/model_files.h"  // readModelFile
 
 namespace hanim::test {
 
@@ -18,10 +19,6 @@ inline parser::ReadResult readAny(std::string_view text, const std::string& name
   while (i < text.size() && (text[i] == ' ' || text[i] == '\n' || text[i] == '\r')) ++i;
   if (i < text.size() && text[i] == '<') return parser::readXml(text, name, {});
   return parser::readClassic(text, name, {});
-}
-
-inline parser::ReadResult readModelFile(const std::filesystem::path& path) {
-  return parser::readScene(path.string());  // also resolves local EXTERNPROTOs
 }
 
 }  // namespace hanim::test

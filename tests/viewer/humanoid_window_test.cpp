@@ -8,8 +8,11 @@
 #include <cstdio>
 #include <fstream>
 
+#include "anim/sample.h"
+#include "anim/scene_animation.h"
+#include "hanim/forward_kinematics.h"
+#include "tests/support/xvfb.h"
 #include "tests/viewer/model_files.h"
-#include "tests/viewer/xvfb.h"
 #include "viewer/image_stats.h"
 #include "viewer/joint_dofs.h"
 #include "viewer/png_file.h"
@@ -22,8 +25,12 @@ constexpr const char* kChildVariable = "HANIM_HUMANOID_WINDOW_CHILD";
 constexpr const char* kCaseName = "the humanoid viewer shows the avatar and a slider poses it";
 const Color kBackground{0.2f, 0.2f, 0.25f};
 
+constexpr const char* kModelVariable = "HANIM_HUMANOID_WINDOW_MODEL";
+
 [[noreturn]] void runChild(const std::string& script) {
-  const test::LoadedModel model = test::loadModel(test::sourceDir() / "models/course_skeleton.x3d");
+  const char* file = std::getenv(kModelVariable);
+  const test::LoadedModel model = test::loadModel(
+      file ? std::filesystem::path(file) : test::sourceDir() / "models/course_skeleton.x3d");
   HumanoidWindowOptions options;
   options.width = 320;
   options.height = 400;
@@ -66,13 +73,6 @@ TEST_CASE("DOF angles are X-Y-Z rotations in the limitOrientation frame, within 
 
 TEST_CASE(kCaseName) {
   if (const char* script = std::getenv(kChildVariable)) runChild(script);
-  const std::string xvfbBinary = findInPath("Xvfb");
-  if (xvfbBinary.empty()) {
-    MESSAGE("Xvfb is not installed (scripts/setup installs it): window test skipped");
-    return;
-  }
-  Xvfb xvfb;
-  REQUIRE_MESSAGE(xvfb.start(xvfbBinary), "Xvfb did not report a display number");
   const auto dir = std::filesystem::path(HANIM_BINARY_DIR) / "test_output" / "viewer";
   std::filesystem::create_directories(dir);
   const std::string before = (dir / "view_before.png").string();
@@ -86,15 +86,10 @@ TEST_CASE(kCaseName) {
     out << "wait 500\nscreenshot " << before << "\nselect COUDE_G.\nset x -90\nwait 300\n"
         << "screenshot " << after << "\nsave " << saved << "\nquit\n";
   }
-  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-  const pid_t child =
-      spawn({self, std::string("--test-case=") + kCaseName, "--no-version"},
-            {"DISPLAY=" + xvfb.display, std::string(kChildVariable) + "=" + script});
-  REQUIRE(child > 0);
-  const int status = waitFor(child, std::chrono::seconds(60));
-  REQUIRE_MESSAGE(status != -1, "the window process hung and was killed");
-  REQUIRE_MESSAGE(WIFEXITED(status), "the window process died from signal ", WTERMSIG(status));
-  CHECK(WEXITSTATUS(status) == 0);
+  const std::optional<int> code =
+      test::runCaseUnderXvfb(kCaseName, {std::string(kChildVariable) + "=" + script});
+  if (!code) return;
+  CHECK(*code == 0);
 
   std::string error;
   const Image first = readPng(before, &error);
@@ -129,6 +124,164 @@ TEST_CASE(kCaseName) {
   const int elbow = model.humanoid.findJoint("COUDE_G.");
   const Quat expected = quaternionFromAxisAngle(1, 0, 0, -1.5707963267948966);
   CHECK(pose.rotation[elbow].angularDistance(expected) < 1e-6);
+}
+
+namespace {
+
+constexpr const char* kPlayCase =
+    "the humanoid viewer plays a clip and drags joints by IK (feet fixed or not) and saves keys";
+
+// Pixels that differ by more than 8 in some channel.
+long changedPixels(const Image& a, const Image& b) {
+  REQUIRE(a.width == b.width);
+  REQUIRE(a.height == b.height);
+  long changed = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(a.at(x, y)[c] - b.at(x, y)[c]) > 8) {
+          ++changed;
+          break;
+        }
+  return changed;
+}
+
+Pose readPose(const Humanoid& h, const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE_MESSAGE(in, path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Pose pose = restPose(h);
+  std::string error;
+  REQUIRE_MESSAGE(applyPoseJson(text, h, pose, error), error);
+  return pose;
+}
+
+Vec3 jointAt(const Humanoid& h, const Pose& pose, const char* name) {
+  Globals g;
+  REQUIRE(computeGlobals(h, pose, g));
+  const int j = h.findJoint(name);
+  REQUIRE_MESSAGE(j >= 0, name);
+  return g.worldCenters[j];
+}
+
+}  // namespace
+
+TEST_CASE(kPlayCase) {
+  if (const char* script = std::getenv(kChildVariable)) runChild(script);
+  const auto dir = std::filesystem::path(HANIM_BINARY_DIR) / "test_output" / "viewer";
+  std::filesystem::create_directories(dir);
+  auto out = [&](const char* name) {
+    const std::string p = (dir / name).string();
+    std::filesystem::remove(p);
+    return p;
+  };
+  // The course skeleton with a clip: a 2 s loop bending the left elbow (COUDE G.) from 0 to
+  // -1.5 rad about X at 1 s and back.
+  const std::string model = out("view_swing.x3d");
+  {
+    std::ifstream in(test::sourceDir() / "models/course_skeleton.x3d");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t end = text.rfind("</Scene>");
+    REQUIRE(end != std::string::npos);
+    text.insert(end,
+                "<TimeSensor DEF='Swing' cycleInterval='2' loop='true'/>\n"
+                "<OrientationInterpolator DEF='SwingElbow' key='0 0.5 1' "
+                "keyValue='1 0 0 0, 1 0 0 -1.5, 1 0 0 0'/>\n"
+                "<ROUTE fromNode='Swing' fromField='fraction_changed' toNode='SwingElbow' "
+                "toField='set_fraction'/>\n"
+                "<ROUTE fromNode='SwingElbow' fromField='value_changed' toNode='hanim_COUDE_G' "
+                "toField='set_rotation'/>\n");
+    std::ofstream(model) << text;
+  }
+  const test::LoadedModel loaded = test::loadModel(model);
+  const Humanoid& h = loaded.humanoid;
+  // At 1 s the clip holds the elbow at -1.5 rad (the file's middle key): the pose the drags
+  // start from. The targets are computed from it here, before the window runs.
+  Pose atOne = restPose(h);
+  atOne.rotation[h.findJoint("COUDE_G.")] = quaternionFromAxisAngle(1, 0, 0, -1.5);
+  const Vec3 wristTarget = jointAt(h, atOne, "POIGNET_G.") + Vec3(0.05, 0.10, 0.10);
+  const Vec3 wristStart = jointAt(h, atOne, "POIGNET_G.");
+
+  const std::string shot0 = out("view_play_0.png"), shot1 = out("view_play_1.png");
+  const std::string posePlayed = out("view_played.json"), poseOne = out("view_at_one.json");
+  const std::string poseDragged = out("view_dragged.json"), poseCrouched = out("view_crouch.json");
+  const std::string key0 = out("view_key0.json"), key1 = out("view_key1.json");
+  const std::string animation = out("view_keys.x3d");
+  const std::string script = (dir / "view_play_script.txt").string();
+  {
+    std::ofstream s(script);
+    s << "wait 300\nclip Swing\ntime 0\nwait 100\nscreenshot " << shot0 << "\n"
+      << "play\nwait 600\npause\nscreenshot " << shot1 << "\nsave " << posePlayed << "\n"
+      << "time 1\nsave " << poseOne << "\nclip none\n"
+      << "select POIGNET_G.\nfeet off\ndrag " << wristTarget.x() << ' ' << wristTarget.y() << ' '
+      << wristTarget.z() << "\nsave " << poseDragged << "\n";
+    // The root 10 cm down with the feet held: the legs must bend.
+    const Vec3 rootStart = jointAt(h, atOne, "HumanoidRoot");  // the wrist drag does not move it
+    s << "select HumanoidRoot\nfeet on\ndrag " << rootStart.x() << ' ' << rootStart.y() - 0.1 << ' '
+      << rootStart.z() << "\nsave " << poseCrouched << "\n"
+      << "time 0\nkey\nsave " << key0 << "\n"
+      << "select COUDE_G.\nset x -45\ntime 2\nkey\nsave " << key1 << "\n"
+      << "save-animation " << animation << "\nquit\n";
+  }
+  const std::optional<int> code = test::runCaseUnderXvfb(
+      kPlayCase,
+      {std::string(kChildVariable) + "=" + script, std::string(kModelVariable) + "=" + model});
+  if (!code) return;
+  REQUIRE(*code == 0);  // every script line worked and the window closed cleanly
+
+  // Playing changed the picture over time, and the pose: the elbow left 0.
+  std::string error;
+  const Image a = readPng(shot0, &error), b = readPng(shot1, &error);
+  REQUIRE_MESSAGE(error.empty(), error);
+  CHECK(changedPixels(a, b) > 50);
+  const int elbow = h.findJoint("COUDE_G.");
+  const double played = readPose(h, posePlayed).rotation[elbow].angularDistance(Quat::Identity());
+  CHECK(played > 0.1);
+  // The time slider at 1 s: the middle key exactly.
+  CHECK(readPose(h, poseOne).rotation[elbow].angularDistance(atOne.rotation[elbow]) < 1e-3);
+
+  // Dragging the wrist: it went (nearly) to the dragger.
+  const Pose dragged = readPose(h, poseDragged);
+  const double before = (wristStart - wristTarget).norm();
+  const double after = (jointAt(h, dragged, "POIGNET_G.") - wristTarget).norm();
+  INFO("wrist distance to the dragger: before ", before, " after ", after);
+  CHECK(before > 0.14);
+  CHECK(after < 0.01);
+
+  // The root dragged down with the feet fixed: the root went down, the ankles stayed.
+  const Pose crouched = readPose(h, poseCrouched);
+  const Vec3 rootBefore = jointAt(h, dragged, "HumanoidRoot");
+  const Vec3 rootAfter = jointAt(h, crouched, "HumanoidRoot");
+  CHECK(rootAfter.y() == doctest::Approx(rootBefore.y() - 0.1).epsilon(0.01));
+  for (const char* ankle : {"CHEVILLE_G.", "CHEVILLE_D."}) {
+    CAPTURE(ankle);
+    CHECK((jointAt(h, crouched, ankle) - jointAt(h, dragged, ankle)).norm() < 2e-3);
+  }
+
+  // The keys, saved as an animation, read back as a clip that passes through them.
+  const Pose k0 = readPose(h, key0), k1 = readPose(h, key1);
+  const test::LoadedModel written = test::loadModel(animation);
+  Result<std::vector<anim::Clip>> clips = anim::extractClips(written.scene, written.humanoid);
+  const anim::Clip* keyed = nullptr;
+  for (const anim::Clip& c : clips.value)
+    if (c.name == "hanim_view_keys") keyed = &c;
+  REQUIRE(keyed != nullptr);
+  CHECK(keyed->duration() == doctest::Approx(2.0));
+  for (const auto& [fraction, expected] : {std::pair{0.0, &k0}, std::pair{1.0, &k1}}) {
+    CAPTURE(fraction);
+    Pose p = restPose(written.humanoid);
+    anim::sampleClipAtFraction(written.humanoid, *keyed, fraction, p);
+    for (int j = 0; j < h.jointCount(); ++j) {
+      CAPTURE(h.joints[j].name);
+      CHECK(p.rotation[j].angularDistance(expected->rotation[j]) < 1e-5);
+      CHECK((p.translation[j] - expected->translation[j]).norm() < 1e-5);
+    }
+  }
+  Pose mid = restPose(written.humanoid);
+  anim::sampleClipAtFraction(written.humanoid, *keyed, 0.5, mid);
+  CHECK(mid.rotation[elbow].angularDistance(k0.rotation[elbow].slerp(0.5, k1.rotation[elbow])) <
+        1e-5);
+  CHECK(k0.rotation[elbow].angularDistance(k1.rotation[elbow]) > 0.3);  // the key changed it
 }
 
 }  // namespace hanim::viewer

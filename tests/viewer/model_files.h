@@ -1,34 +1,16 @@
-// Reading model files for the viewer tests, and the file-side facts they are checked against.
+// Humanoids loaded for the viewer tests, and the file-side facts they are checked against.
 #pragma once
 
 #include <doctest/doctest.h>
 
-#include <cctype>
 #include <filesystem>
 #include <string>
 
 #include "hanim/humanoid.h"
-#include "parser/file_bytes.h"
-#include "parser/read.h"
-#include "tests/support/paths.h"
+#include "tests/support/model_files.h"
 #include "viewer/scene_geometry.h"
 
 namespace hanim::test {
-
-// readScene without its encoding-by-extension check (encodingFromExtension comes with the
-// writer branch, not yet on main). Switch to parser::readScene once it links.
-inline parser::ReadResult readModelFile(const std::string& path) {
-  std::string bytes, text, error;
-  REQUIRE_MESSAGE(parser::readFileBytes(path, bytes, std::size_t{1} << 30, error), error);
-  if (parser::isGzip(bytes))
-    REQUIRE(parser::gunzip(bytes, text, std::size_t{1} << 30, error));
-  else
-    text = std::move(bytes);
-  std::size_t i = text.rfind("\xef\xbb\xbf", 0) == 0 ? 3 : 0;
-  while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-  if (i < text.size() && text[i] == '<') return parser::readXml(text, path, {});
-  return parser::readClassic(text, path, {});
-}
 
 struct LoadedModel {
   parser::Scene scene;
@@ -38,7 +20,7 @@ struct LoadedModel {
 inline LoadedModel loadModel(const std::filesystem::path& path) {
   // Real files have errors the readers recover from (JinScaledV2L1LOA4Humanoid USEs a name
   // before its DEF): what matters here is that a humanoid comes out.
-  parser::ReadResult read = readModelFile(path.string());
+  parser::ReadResult read = readModelFile(path);
   Result<Humanoid> built = buildHumanoid(read.scene);
   REQUIRE_MESSAGE(built.value.jointCount() > 0, path.string(), ": no humanoid");
   return {std::move(read.scene), std::move(built.value)};

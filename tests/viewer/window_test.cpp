@@ -22,7 +22,7 @@
 #include <thread>
 #include <vector>
 
-#include "tests/viewer/xvfb.h"
+#include "tests/support/xvfb.h"
 #include "viewer/image_stats.h"
 #include "viewer/png_file.h"
 
@@ -81,7 +81,7 @@ TEST_CASE("runViewerWindow refuses to start without a display instead of abortin
     const int code = runViewerWindow(root, WindowOptions{}, &error);
     std::_Exit(code == 1 && error.find("DISPLAY") != std::string::npos ? 0 : 2);
   }
-  const int status = waitFor(pid, std::chrono::seconds(20));
+  const int status = test::waitFor(pid, std::chrono::seconds(20));
   CHECK(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 0);
 }
@@ -89,27 +89,14 @@ TEST_CASE("runViewerWindow refuses to start without a display instead of abortin
 TEST_CASE(kCaseName) {
   if (const char* screenshot = std::getenv(kChildVariable)) runChild(screenshot);
 
-  const std::string xvfbBinary = findInPath("Xvfb");
-  if (xvfbBinary.empty()) {
-    MESSAGE("Xvfb is not installed (scripts/setup installs it): window test skipped");
-    return;
-  }
-  Xvfb xvfb;
-  REQUIRE_MESSAGE(xvfb.start(xvfbBinary), "Xvfb did not report a display number");
-
   const auto dir = std::filesystem::path(HANIM_BINARY_DIR) / "test_output" / "viewer";
   std::filesystem::create_directories(dir);
   const std::string screenshot = (dir / "window.png").string();
   std::filesystem::remove(screenshot);
-  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-  const pid_t child =
-      spawn({self, std::string("--test-case=") + kCaseName, "--no-version"},
-            {"DISPLAY=" + xvfb.display, std::string(kChildVariable) + "=" + screenshot});
-  REQUIRE(child > 0);
-  const int status = waitFor(child, std::chrono::seconds(60));
-  REQUIRE_MESSAGE(status != -1, "the window process hung and was killed");
-  REQUIRE_MESSAGE(WIFEXITED(status), "the window process died from signal ", WTERMSIG(status));
-  REQUIRE(WEXITSTATUS(status) == 0);
+  const std::optional<int> code =
+      test::runCaseUnderXvfb(kCaseName, {std::string(kChildVariable) + "=" + screenshot});
+  if (!code) return;
+  REQUIRE(*code == 0);
 
   std::string error;
   const Image image = readPng(screenshot, &error);

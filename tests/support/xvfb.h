@@ -1,6 +1,7 @@
 // A private Xvfb server and child processes for the window tests: the window runs in a child
 // (the test binary again, filtered to one test case) so a crash or hang in Qt/GLX cannot take
-// the test binary down, and no window appears on the developer's desktop.
+// the test binary down, and no window appears on the developer's desktop. runCaseUnderXvfb does
+// all of it; the pieces (findInPath, spawn, waitFor, Xvfb) are here for other uses.
 #pragma once
 
 #include <doctest/doctest.h>
@@ -14,13 +15,14 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 extern char** environ;
 
-namespace hanim::viewer {
+namespace hanim::test {
 
 inline std::string findInPath(const std::string& program) {
   const char* path = std::getenv("PATH");
@@ -106,4 +108,32 @@ struct Xvfb {
   }
 };
 
-}  // namespace hanim::viewer
+// Runs this test binary again as `--test-case=<testCase>` on a private Xvfb, with `env` added to
+// its environment (the child case sees it and does the window work), and waits for it. The
+// child must exit on its own within `timeout`: a hang (killed) or a crash fails the calling test
+// (REQUIRE). Returns the child's exit code, or nullopt with a message when Xvfb is not
+// installed (the caller then skips).
+inline std::optional<int> runCaseUnderXvfb(
+    const std::string& testCase, const std::vector<std::string>& env,
+    std::chrono::seconds timeout = std::chrono::seconds(60)) {
+  // doctest splits --test-case at commas: such a name would match no case and "pass".
+  REQUIRE_MESSAGE(testCase.find(',') == std::string::npos, "no commas in a child test case name");
+  const std::string xvfbBinary = findInPath("Xvfb");
+  if (xvfbBinary.empty()) {
+    MESSAGE("Xvfb is not installed (scripts/setup installs it): window test skipped");
+    return std::nullopt;
+  }
+  Xvfb xvfb;
+  REQUIRE_MESSAGE(xvfb.start(xvfbBinary), "Xvfb did not report a display number");
+  std::vector<std::string> childEnv = env;
+  childEnv.push_back("DISPLAY=" + xvfb.display);
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const pid_t child = spawn({self, "--test-case=" + testCase, "--no-version"}, childEnv);
+  REQUIRE(child > 0);
+  const int status = waitFor(child, timeout);
+  REQUIRE_MESSAGE(status != -1, "the window process hung and was killed");
+  REQUIRE_MESSAGE(WIFEXITED(status), "the window process died from signal ", WTERMSIG(status));
+  return WEXITSTATUS(status);
+}
+
+}  // namespace hanim::test

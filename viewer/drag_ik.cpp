@@ -1,0 +1,90 @@
+#include "viewer/drag_ik.h"
+
+#include "hanim/humanoid.h"
+#include "ik/dofs.h"
+#include "ik/fixed_points.h"
+
+namespace hanim::viewer {
+namespace {
+constexpr double kFootWeight = 10;
+}  // namespace
+
+std::optional<ik::Effector> siteEffector(const Humanoid& h, int site) {
+  if (site < 0 || site >= static_cast<int>(h.sites.size())) return std::nullopt;
+  const Site& s = h.sites[site];
+  ik::Effector e;
+  e.joint = s.joint;
+  const Affine m = s.offset * x3dTransform(s.local);
+  e.localPoint = m.translation();
+  e.localRotation = Quat(m.linear()).normalized();
+  e.name = s.name.empty() ? s.def : s.name;
+  return e;
+}
+
+std::vector<int> footJoints(const Humanoid& h) {
+  const int left = ik::resolveJoint(h, "l_talocrural");
+  const int right = ik::resolveJoint(h, "r_talocrural");
+  if (left < 0 || right < 0) return {};
+  return {left, right};
+}
+
+DragSession startDrag(const Humanoid& h, const Pose& pose, const ik::Effector& effector,
+                      bool feetFixed) {
+  DragSession drag;
+  drag.effector = effector;
+  drag.feetFixed = feetFixed;
+  ik::DofOptions dofs;
+  const std::vector<int> feet = feetFixed ? footJoints(h) : std::vector<int>{};
+  if (feetFixed && feet.empty()) {
+    drag.error = "no ankle joints (l_talocrural, r_talocrural) to hold";
+    return drag;
+  }
+  if (feetFixed) {
+    dofs.rootRotation = dofs.rootTranslation = true;  // the pelvis moves, the feet stay
+  } else {
+    for (int j = effector.joint; j >= 0 && h.parents[j] >= 0; j = h.parents[j])
+      dofs.joints.insert(dofs.joints.begin(), j);
+    if (effector.joint >= 0 && h.parents[effector.joint] < 0) {
+      dofs.joints = {effector.joint};  // the root itself: it moves by its translation
+      dofs.rootTranslation = true;
+    }
+    if (dofs.joints.empty()) {
+      drag.error = "nothing moves " + effector.name + " (it is not below a joint)";
+      return drag;
+    }
+  }
+  drag.model = ik::makeIkModel(h, dofs);
+  drag.data = ik::makeIkData(drag.model);
+  drag.tasks.push_back(ik::positionTask(effector, ik::effectorPosition(h, pose, effector), 1));
+  for (int j : feet)
+    drag.tasks.push_back(ik::fixedPointTask(h, pose, ik::jointCentre(h, j), 1, kFootWeight));
+  // Prioritized for a chain. With fixed feet, Prioritized (feet on level 1, the effector on
+  // level 2) stalled on the commonest drag, the pelvis straight down: from straight legs it
+  // did not move at all (the hip-to-ankle distance does not change to first order when a
+  // straight knee bends), and from knees bent 0.17 rad it still gained under 1 mm per 60
+  // iterations. Damped least squares on one level, the feet weighted 10, reached the target
+  // (10 cm down in 1 cm moves) with the ankles held to 1e-7 m: the feet may drift while the
+  // legs leave the singularity, and their weight takes them back.
+  drag.options.method = feetFixed ? ik::Method::Dls : ik::Method::Prioritized;
+  drag.options.maxIterations = 60;
+  return drag;
+}
+
+ik::IkResult dragTo(DragSession& drag, const Vec3& target, Pose& pose) {
+  if (!drag.ok()) {
+    ik::IkResult r;
+    r.message = drag.error;
+    return r;
+  }
+  drag.tasks[0].targetPosition = target;
+  if (!ik::setPose(drag.model, pose, drag.data)) {
+    ik::IkResult r;
+    r.message = "the pose does not fit the humanoid";
+    return r;
+  }
+  ik::IkResult result = ik::solve(drag.model, drag.tasks, drag.data, drag.options);
+  if (result.status != ik::IkStatus::InvalidInput) pose = drag.data.pose;
+  return result;
+}
+
+}  // namespace hanim::viewer
