@@ -24,6 +24,10 @@ find_package(PNG QUIET)
 if(NOT PNG_FOUND)
   message(FATAL_ERROR "hanim_viewer: libpng (package libpng-dev) not found. ${_hanim_viewer_hint}")
 endif()
+find_package(JPEG QUIET)
+if(NOT JPEG_FOUND)
+  message(FATAL_ERROR "hanim_viewer: libjpeg (package libjpeg-dev) not found. ${_hanim_viewer_hint}")
+endif()
 find_package(nlohmann_json QUIET)
 if(NOT nlohmann_json_FOUND)
   message(FATAL_ERROR "hanim_viewer: nlohmann_json (package nlohmann-json3-dev) not found. ${_hanim_viewer_hint}")
@@ -40,4 +44,9 @@ target_include_directories(hanim_viewer PRIVATE ${OSMESA_INCLUDE_DIR})
 # Coin is public: the viewer's headers take SoNode* and return Sb* types.
 target_link_libraries(hanim_viewer
   PUBLIC ${OSMESA_LIBRARY} hanim::core Coin::Coin
-  PRIVATE SoQt::SoQt Qt5::Widgets Qt5::OpenGL PNG::PNG nlohmann_json::nlohmann_json $<BUILD_INTERFACE:hanim_warnings>)
+  PRIVATE SoQt::SoQt Qt5::Widgets Qt5::OpenGL PNG::PNG JPEG::JPEG nlohmann_json::nlohmann_json $<BUILD_INTERFACE:hanim_warnings>)
+# Executables export our glXGetProcAddress(ARB) so that Coin's lookup by name finds them first
+# (viewer/offscreen.cpp says why: OSMesa's extension functions for headless textures).
+target_link_options(hanim_viewer INTERFACE
+  "LINKER:--export-dynamic-symbol=glXGetProcAddress"
+  "LINKER:--export-dynamic-symbol=glXGetProcAddressARB")

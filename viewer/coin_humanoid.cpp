@@ -428,7 +428,7 @@ std::vector<std::string> CoinHumanoid::warnings() const {
     return s;
   };
   if (!stats_.missingTextures.empty())
-    out.push_back("textures not drawn (not found next to the file, or not PNG): " +
+    out.push_back("textures not drawn (not found next to the file, or not PNG or JPEG): " +
                   join(stats_.missingTextures));
   if (!stats_.skippedTypes.empty())
     out.push_back("node types not drawn: " + join(stats_.skippedTypes));

@@ -48,7 +48,7 @@ struct CoinHumanoidStats {
   int skinShapes = 0;     // Shape nodes drawn from the Humanoid's skin field
   int texturesLoaded = 0;
   int skinVertices = 0;  // skinCoord points moved by skinning each update (0: none / static)
-  std::vector<std::string> missingTextures;  // urls not found locally or not PNG
+  std::vector<std::string> missingTextures;  // urls not found locally or not PNG/JPEG
   std::vector<std::string> skippedTypes;     // node types met but not drawn (Text, ...)
 };
 

@@ -16,12 +16,40 @@
 #include <Inventor/nodes/SoLight.h>
 #include <Inventor/nodes/SoPerspectiveCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
+#include <dlfcn.h>
 
 #include <cstdio>
 #include <cstring>
 #include <vector>
 
 #include "viewer/project.h"
+
+// Coin finds OpenGL extension functions (glMultiTexCoord2fv, glClientActiveTexture, …) through
+// glXGetProcAddress, looked up by name in the process. With GLVND, libGLX's version returns
+// dispatch stubs that go to whatever GLX context is current: with an OSMesa context current
+// there is none, so every such call was dropped (measured: every texture coordinate came out
+// as (0, 0) headless, while the same scene in a window was right). These definitions come
+// first in that lookup (the viewer's CMakeLists exports them from the executable): with an
+// OSMesa context current they answer with OSMesa's own functions, otherwise they forward to
+// libGLX.
+namespace {
+using GetProcAddress = void (*(*)(const unsigned char*))();
+void (*glxProcAddress(const char* which, const unsigned char* name))() {
+  if (OSMesaGetCurrentContext() != nullptr)
+    return reinterpret_cast<void (*)()>(OSMesaGetProcAddress(reinterpret_cast<const char*>(name)));
+  static const auto next = reinterpret_cast<GetProcAddress>(dlsym(RTLD_NEXT, which));
+  return next ? next(name) : nullptr;
+}
+}  // namespace
+
+extern "C" {
+__attribute__((visibility("default"))) void (*glXGetProcAddressARB(const unsigned char* name))() {
+  return glxProcAddress("glXGetProcAddressARB", name);
+}
+__attribute__((visibility("default"))) void (*glXGetProcAddress(const unsigned char* name))() {
+  return glxProcAddress("glXGetProcAddress", name);
+}
+}
 
 namespace hanim::viewer {
 namespace {

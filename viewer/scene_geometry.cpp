@@ -24,7 +24,7 @@
 #include <numbers>
 
 #include "hanim/humanoid.h"
-#include "viewer/png_file.h"
+#include "viewer/jpeg_file.h"
 
 namespace hanim::viewer {
 namespace {
@@ -228,7 +228,7 @@ SoNode* convertGeometry(const parser::NodePtr& n, GeometryConversion& conversion
   return nullptr;
 }
 
-// A local PNG file for the first url that names one, relative to the scene's folder.
+// A local PNG or JPEG file for the first url that names one, relative to the scene's folder.
 SoNode* convertTexture(const parser::NodePtr& n, GeometryConversion& conversion) {
   if (auto it = conversion.converted.find(n.get()); it != conversion.converted.end())
     return it->second;
@@ -244,8 +244,8 @@ SoNode* convertTexture(const parser::NodePtr& n, GeometryConversion& conversion)
       std::error_code ec;
       if (!std::filesystem::is_regular_file(path, ec)) continue;
       std::string error;
-      const Image image = readPng(path.string(), &error);
-      if (image.empty()) continue;  // not a PNG (JPEG and GIF need simage, not installed)
+      const Image image = readTextureImage(path.string(), &error);
+      if (image.empty()) continue;  // GIF and others need simage, not installed
       auto* texture = keep(new SoVRMLPixelTexture, conversion, n.get());
       std::vector<unsigned char> bottomUp(image.pixels.size());
       const std::size_t row = static_cast<std::size_t>(image.width) * image.channels;

@@ -24,9 +24,9 @@ struct GeometryConversion {
   // Coordinate nodes, so that the skin can be updated in place.
   std::map<const parser::Node*, SoVRMLCoordinate*> coordinates;
   int shapes = 0;                            // Shape nodes converted with a drawable geometry
-  int texturesLoaded = 0;                    // PNG ImageTextures read (others are skipped)
+  int texturesLoaded = 0;                    // PNG / JPEG ImageTextures read (others skipped)
   std::vector<std::string> skippedTypes;     // geometry/node types not drawn, once each
-  std::vector<std::string> missingTextures;  // texture urls not found or not PNG, once each
+  std::vector<std::string> missingTextures;  // urls not found or not PNG/JPEG, once each
   std::vector<std::string> warnings;         // one line per problem kind, for the user
 
   // Every Coin node made is ref'ed here and released by the destructor.
@@ -40,7 +40,8 @@ struct GeometryConversion {
 // IndexedLineSet, PointSet, Box, Sphere, Cylinder, Cone.
 bool isDrawableGeometryType(std::string_view type);
 
-// Converts `node` and what it groups: Shape (Appearance, Material, ImageTexture when a local PNG),
+// Converts `node` and what it groups: Shape (Appearance, Material, ImageTexture when a local PNG
+// or JPEG),
 // Transform, Group and its kin (Anchor, Collision, Billboard, StaticGroup; Switch and LOD keep
 // their chosen / first child). Returns nullptr when nothing in it draws, or for H-Anim nodes.
 // The returned node is owned by `conversion` (ref'ed there); a parent that adds it refs it too.
