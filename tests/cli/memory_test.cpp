@@ -17,14 +17,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Peak RSS in bytes of `hanim info FILE` (output to /dev/null), or -1 when it did not run.
+// Peak RSS in bytes of `hanim info FILE` (output to /dev/null), or -1 when it did not run. An
+// empty `file` runs `hanim --help`: the program's own footprint (with the viewer built, Coin,
+// Qt and OSMesa alone take about 70 MB).
 long peakRss(const fs::path& file) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  std::string cli = HANIM_CLI, verb = "info", path = file.string();
-  char* argv[] = {cli.data(), verb.data(), path.data(), nullptr};
+  std::string cli = HANIM_CLI, verb = file.empty() ? "--help" : "info", path = file.string();
+  char* argv[] = {cli.data(), verb.data(), file.empty() ? nullptr : path.data(), nullptr};
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, cli.c_str(), &actions, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -52,10 +54,12 @@ TEST_CASE("reading the largest corpus file peaks below 20x its size in RSS") {
     if (e.file_size() > size) size = e.file_size(), largest = e.path();
   }
   REQUIRE(size > 0);
-  const long rss = peakRss(largest);
+  const long base = peakRss({});
+  REQUIRE(base > 0);
+  const long rss = peakRss(largest) - base;  // what reading the file adds
   REQUIRE(rss > 0);
   MESSAGE(largest.filename().string()
-          << ": " << size << " bytes, peak RSS " << rss
+          << ": " << size << " bytes, peak RSS " << rss << " bytes above the program's " << base
           << " bytes = " << static_cast<double>(rss) / static_cast<double>(size) << "x");
   CHECK(static_cast<double>(rss) < 20.0 * static_cast<double>(size));
 }
