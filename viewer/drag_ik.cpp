@@ -58,14 +58,15 @@ DragSession startDrag(const Humanoid& h, const Pose& pose, const ik::Effector& e
   drag.tasks.push_back(ik::positionTask(effector, ik::effectorPosition(h, pose, effector), 1));
   for (int j : feet)
     drag.tasks.push_back(ik::fixedPointTask(h, pose, ik::jointCentre(h, j), 1, kFootWeight));
-  // Prioritized for a chain. With fixed feet, Prioritized (feet on level 1, the effector on
-  // level 2) stalled on the commonest drag, the pelvis straight down: from straight legs it
-  // did not move at all (the hip-to-ankle distance does not change to first order when a
-  // straight knee bends), and from knees bent 0.17 rad it still gained under 1 mm per 60
-  // iterations. Damped least squares on one level, the feet weighted 10, reached the target
-  // (10 cm down in 1 cm moves) with the ankles held to 1e-7 m: the feet may drift while the
-  // legs leave the singularity, and their weight takes them back.
-  drag.options.method = feetFixed ? ik::Method::Dls : ik::Method::Prioritized;
+  // Prioritized, on one level. With the feet on level 1 and the effector on level 2 it stalled
+  // on the commonest feet-fixed drag, the pelvis straight down: from straight legs it did not
+  // move at all (the hip-to-ankle distance does not change to first order when a straight knee
+  // bends), and from knees bent 0.17 rad it gained under 1 mm per 60 iterations (still 9 cm
+  // short on the course skeleton after the ik-edit level fix). All on one level, the feet
+  // weighted 10, it reached the target (10 cm down in 1 cm moves) with the ankles held to
+  // 1e-7 m: the feet may drift while the legs leave the singularity, and their weight takes
+  // them back.
+  drag.options.method = ik::Method::Prioritized;
   drag.options.maxIterations = 60;
   return drag;
 }
