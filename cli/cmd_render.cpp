@@ -75,24 +75,24 @@ int run(const Opts& o) {
   options.camera = *camera;
   if (o.skeleton) options.skeleton = true;
   // One picture at --time (or the authored pose), or --frames pictures evenly spaced over the
-  // longest clip, first and last frame included, laid out as a contact sheet.
+  // longest clip, first and last frame included, laid out as a contact sheet. The frames share
+  // one camera, fitted to the figure over all of them, so the motion shows across the tiles.
   const int count = o.frames > 0 ? o.frames : 1;
-  std::vector<viewer::Image> images;
+  std::vector<Pose> poses;
   for (int i = 0; i < count; ++i) {
     Pose pose = input.pose;
     double t = o.time >= 0 ? o.time : 0;
     if (o.frames > 1) t = duration * i / (count - 1);
     if (animate)
       for (const anim::Clip& c : clips) anim::sampleClip(input.humanoid, c, t, pose);
-    coin.update(pose);
-    viewer::RenderResult render = viewer::renderHumanoid(coin, options);
-    if (!render.ok()) {
-      std::cerr << "hanim render: error: " << render.error << '\n';
-      return kExitErrors;
-    }
-    images.push_back(std::move(render.image));
+    poses.push_back(std::move(pose));
   }
-  const viewer::Image picture = count == 1 ? images[0] : viewer::contactSheet(images);
+  viewer::PosesRender render = viewer::renderPoses(coin, poses, options);
+  if (!render.ok()) {
+    std::cerr << "hanim render: error: " << render.error << '\n';
+    return kExitErrors;
+  }
+  const viewer::Image picture = count == 1 ? render.images[0] : viewer::contactSheet(render.images);
   if (const std::string error = viewer::writePng(picture, o.out.path); !error.empty()) {
     std::cerr << "hanim render: error: " << error << '\n';
     return kExitErrors;

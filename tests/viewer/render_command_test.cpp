@@ -2,6 +2,7 @@
 // render). Skipped when the hanim program has not been built.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -53,7 +54,7 @@ TEST_CASE("hanim render --pose bends the elbow: the picture widens on the figure
   // +90 degrees about Z swings the left forearm out to +X: the right of a front picture.
   std::ofstream(pose) << R"({"rotations": {"l_elbow": [0, 0, 1, 1.5707963]}})";
   const std::string rest = outPath("cli_rest.png"), bent = outPath("cli_bent.png");
-  const std::string common = " --size 300x400 --camera viewpoint --skeleton";
+  const std::string common = " --size 300x400 --camera viewpoint --skeleton --force";
   REQUIRE(test::runHanim("render models/course_skeleton.wrl -o " + rest + common).exitCode == 0);
   const test::CommandResult r =
       test::runHanim("render models/course_skeleton.wrl -o " + bent + common + " --pose " + pose);
@@ -95,8 +96,8 @@ TEST_CASE("hanim render --time poses the file's animation, --frames lays a clip 
   if (!std::filesystem::exists(kick)) return;
   // The kick clip (Ex_Time) moves the legs: the skeleton overlay moves with it.
   const std::string a = outPath("cli_kick_a.png"), b = outPath("cli_kick_b.png");
-  const std::string base =
-      "render " + test::shellQuote(kick.string()) + " --skeleton --camera side --size 200x300 -o ";
+  const std::string base = "render " + test::shellQuote(kick.string()) +
+                           " --skeleton --camera side --size 200x300 --force -o ";
   const test::CommandResult ra = test::runHanim(base + a + " --time 0.1");
   const test::CommandResult rb = test::runHanim(base + b + " --time 1.0");
   REQUIRE_MESSAGE(ra.exitCode == 0, ra.err);
@@ -112,6 +113,22 @@ TEST_CASE("hanim render --time poses the file's animation, --frames lays a clip 
   const Image is = readPng(sheet);
   CHECK(is.width == 400);
   CHECK(is.height == 600);
+  // One camera for all tiles: the figure moves across them (a camera fitted per frame would
+  // centre each one). The kick steps forward (+Z): from the side it travels to the right.
+  std::vector<double> centres;
+  for (int tile = 0; tile < 4; ++tile) {
+    Image cell(200, 300, 3);
+    for (int y = 0; y < 300; ++y)
+      for (int x = 0; x < 200; ++x)
+        std::copy_n(is.at((tile % 2) * 200 + x, (tile / 2) * 300 + y), 3, cell.at(x, y));
+    const PixelBox box = foregroundBox(cell, kBackground);
+    REQUIRE(!box.empty());
+    centres.push_back(box.centerX());
+  }
+  INFO("tile centres x ", centres[0], " ", centres[1], " ", centres[2], " ", centres[3]);
+  CHECK(*std::max_element(centres.begin(), centres.end()) -
+            *std::min_element(centres.begin(), centres.end()) >
+        15);
 }
 
 }  // namespace hanim::viewer
