@@ -61,7 +61,9 @@ std::string renderSheet(const Humanoid& h, const parser::Scene& scene, const Dem
     if (!r.ok()) return r.error;
     images.push_back(std::move(r.image));
   }
-  return viewer::writePng(viewer::contactSheet(images), path);
+  viewer::ContactSheetOptions sheet;
+  sheet.background = options.background;  // the unused cells like the pictures' background
+  return viewer::writePng(viewer::contactSheet(images, sheet), path);
 }
 #endif
 
