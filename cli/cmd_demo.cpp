@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/demo_motion.h"
 #include "cli/diagnostics_output.h"
+#include "cli/humanoid_input.h"
 #include "cli/output_file.h"
 #include "cli/web_page.h"
 #include "hanim/humanoid.h"
@@ -77,13 +78,10 @@ int run(const Opts& o) {
   const std::optional<fs::path> dist = findXiteDist(o.xiteDir, std::cerr);
   if (!dist) return kExitUnreadable;
 
-  parser::ReadResult r = parser::readScene(o.file);
-  printDiagnostics(r.diagnostics);
-  if (!r.ok()) return kExitUnreadable;
-  Result<Humanoid> built = buildHumanoid(r.scene);
-  printDiagnostics(built.diagnostics);
-  if (!built.ok()) return kExitUnreadable;
-  const Humanoid& h = built.value;
+  HumanoidInput input;
+  if (const int code = loadHumanoidInput(o.file, input); code >= 0) return code;
+  parser::ReadResult& r = input.read;
+  const Humanoid& h = input.humanoid;
 
   const DemoMotion m = makeDemoMotion(h);
   if (!m.ok()) {

@@ -9,6 +9,7 @@
 #include "anim/scene_animation.h"
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "cli/humanoid_input.h"
 #include "cli/output_file.h"
 #include "cli/progress_bar.h"
 #include "hanim/humanoid.h"
@@ -189,13 +190,10 @@ int run(const Opts& o) {
   if (!enc) return kExitUnreadable;
   if (!checkOutput(o.out, {o.in}, std::cerr)) return kExitErrors;
 
-  parser::ReadResult r = parser::readScene(o.in);
-  printDiagnostics(r.diagnostics);
-  if (!r.ok()) return kExitUnreadable;
-  Result<Humanoid> built = buildHumanoid(r.scene);
-  printDiagnostics(built.diagnostics);
-  if (!built.ok()) return kExitUnreadable;
-  const Humanoid& h = built.value;
+  HumanoidInput input;
+  if (const int code = loadHumanoidInput(o.in, input); code >= 0) return code;
+  parser::ReadResult& r = input.read;
+  const Humanoid& h = input.humanoid;
   Result<std::vector<anim::Clip>> clips = anim::extractClips(r.scene, h);
   printDiagnostics(clips.diagnostics);
   if (clips.value.empty()) return fail(o.in + " has no animation clip to edit");

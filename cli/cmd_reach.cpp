@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "cli/humanoid_input.h"
 #include "cli/output_file.h"
 #include "hanim/humanoid.h"
 #include "ik/fixed_points.h"
@@ -89,13 +90,10 @@ int run(const Opts& o) {
   }
   if (!checkOutput(o.out, {o.file}, std::cerr)) return kExitErrors;
 
-  parser::ReadResult r = parser::readScene(o.file);
-  printDiagnostics(r.diagnostics);
-  if (!r.ok()) return kExitUnreadable;
-  Result<Humanoid> built = buildHumanoid(r.scene);
-  printDiagnostics(built.diagnostics);
-  if (!built.ok()) return kExitUnreadable;
-  const Humanoid& h = built.value;
+  HumanoidInput input;
+  if (const int code = loadHumanoidInput(o.file, input); code >= 0) return code;
+  parser::ReadResult& r = input.read;
+  const Humanoid& h = input.humanoid;
 
   const std::optional<ik::Effector> eff = ik::findEffector(h, o.effector);
   if (!eff) return fail("no joint or site named '" + o.effector + "'");

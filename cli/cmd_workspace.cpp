@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "cli/humanoid_input.h"
 #include "cli/output_file.h"
 #include "cli/progress_bar.h"
 #include "hanim/humanoid.h"
@@ -113,13 +114,10 @@ int run(const Opts& o) {
     if (!checkOutput(o.out, {o.file}, std::cerr)) return kExitErrors;
   }
 
-  parser::ReadResult r = parser::readScene(o.file);
-  printDiagnostics(r.diagnostics);
-  if (!r.ok()) return kExitUnreadable;
-  Result<Humanoid> built = buildHumanoid(r.scene);
-  printDiagnostics(built.diagnostics);
-  if (!built.ok()) return kExitUnreadable;
-  const Humanoid& h = built.value;
+  HumanoidInput input;
+  if (const int code = loadHumanoidInput(o.file, input); code >= 0) return code;
+  parser::ReadResult& r = input.read;
+  const Humanoid& h = input.humanoid;
   // Course names end with '.' (EPAULE_G...POIGNET_G.): take the split where both names resolve.
   std::string fromName = o.chain.substr(0, dots), toName = o.chain.substr(dots + 2);
   for (std::size_t at = dots; at != std::string::npos; at = o.chain.find("..", at + 1)) {

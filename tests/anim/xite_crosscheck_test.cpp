@@ -19,6 +19,7 @@
 #include "hanim/forward_kinematics.h"
 #include "parser/read.h"
 #include "tests/support/paths.h"
+#include "tests/support/xite_run.h"
 
 using namespace hanim;
 using namespace hanim::anim;
@@ -27,31 +28,6 @@ namespace {
 
 constexpr double kTolerance = 1e-5;
 const std::vector<double> kTimes = {0.5, 1.3, 2.9};  // none a multiple of a cycleInterval
-
-bool haveXite() {
-  return std::system("command -v node >/dev/null 2>&1") == 0 &&
-         std::filesystem::exists(test::sourceDir() / "web/xite/node_modules/x_ite-node");
-}
-
-// One inspect.js run over all files; a JSON object per file.
-std::vector<nlohmann::json> runXite(const std::vector<std::string>& files) {
-  std::string cmd = "node '" + (test::sourceDir() / "web/xite/inspect.js").string() + "'";
-  for (double t : kTimes) cmd += " --time " + std::to_string(t);
-  for (const std::string& f : files) cmd += " '" + f + "'";
-  cmd += " 2>/dev/null";
-  std::vector<nlohmann::json> out;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return out;
-  std::string text;
-  char buf[65536];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) text.append(buf, n);
-  ::pclose(p);
-  std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);)
-    if (!line.empty()) out.push_back(nlohmann::json::parse(line, nullptr, false));
-  return out;
-}
 
 // Worst distance between our centres and X_ITE's for one file at every time.
 void compare(const std::string& file, const nlohmann::json& xite) {
@@ -108,7 +84,7 @@ TEST_SUITE("anim") {
       MESSAGE("../shared/models/external is absent: skipped");
       return;
     }
-    if (!haveXite()) {
+    if (!test::haveXite()) {
       MESSAGE("node or web/xite/node_modules is missing (run scripts/setup-web): skipped");
       return;
     }
@@ -117,7 +93,7 @@ TEST_SUITE("anim") {
         test::external("x3dschema/KoreanCharacterMotionAnnexC01Jin.x3d").string(),
         test::external("x3djsonld/KoreanCharacterMotionAnnexD01Jin.x3d").string(),
     };
-    const std::vector<nlohmann::json> xite = runXite(files);
+    const std::vector<nlohmann::json> xite = test::runXiteInspect(files, kTimes);
     REQUIRE(xite.size() == files.size());
     for (std::size_t i = 0; i < files.size(); ++i) compare(files[i], xite[i]);
   }

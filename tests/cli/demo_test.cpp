@@ -3,6 +3,7 @@
 // while sitting and reaching, the hand on the target, a support foot that does not slide
 // while walking, and a root that moves forward.
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <array>
 #include <filesystem>
@@ -33,7 +34,8 @@ struct DemoRun {
 const DemoRun& demoRun() {
   static const DemoRun run = [] {
     DemoRun r;
-    r.dir = fs::temp_directory_path() / "hanim_demo_test";
+    // One folder per process: ctest runs the cases of this file in parallel processes.
+    r.dir = fs::temp_directory_path() / ("hanim_demo_test_" + std::to_string(::getpid()));
     fs::remove_all(r.dir);
     const auto c = test::runHanim(
         "demo " + test::shellQuote((test::sourceDir() / "models/course_skeleton.x3d").string()) +
