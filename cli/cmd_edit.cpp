@@ -5,7 +5,10 @@
 #include <iostream>
 #include <sstream>
 
+#include "anim/bvh.h"
+#include "anim/bvh_retarget.h"
 #include "anim/clip_write.h"
+#include "anim/key_file.h"
 #include "anim/scene_animation.h"
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
@@ -22,7 +25,7 @@ namespace hanim::cli {
 namespace {
 
 struct Opts {
-  std::string in, clip;
+  std::string in, clip, keys, bvh;
   std::vector<std::string> constrain;
   OutputPath out;
   bool json = false, walk = false;
@@ -194,11 +197,29 @@ int run(const Opts& o) {
   if (const int code = loadHumanoidInput(o.in, input); code >= 0) return code;
   parser::ReadResult& r = input.read;
   const Humanoid& h = input.humanoid;
-  Result<std::vector<anim::Clip>> clips = anim::extractClips(r.scene, h);
-  printDiagnostics(clips.diagnostics);
+  // The clip to edit: one of IN's own, or a key file's or a BVH's, played on IN's humanoid.
+  Result<std::vector<anim::Clip>> clips;
+  if (!o.keys.empty() && !o.bvh.empty()) return fail("give --keys or --bvh, not both");
+  if (!o.keys.empty()) {
+    Result<anim::Clip> k = anim::readKeyFile(o.keys, h);
+    printDiagnostics(k.diagnostics);
+    if (!k.ok()) return fail(o.keys + ": not read", kExitErrors);
+    clips.value.push_back(std::move(k.value));
+  } else if (!o.bvh.empty()) {
+    anim::BvhReadResult bvh = anim::readBvhFile(o.bvh);
+    printDiagnostics(bvh.diagnostics);
+    if (!bvh.ok()) return fail(o.bvh + ": not read", kExitErrors);
+    anim::BvhRetargetResult rt = anim::retargetBvh(bvh.motion, h, {}, o.bvh);
+    printDiagnostics(rt.diagnostics);
+    if (!rt.ok()) return fail(o.bvh + ": not retargeted onto " + o.in, kExitErrors);
+    clips.value.push_back(std::move(rt.clip));
+  } else {
+    clips = anim::extractClips(r.scene, h);
+    printDiagnostics(clips.diagnostics);
+  }
   if (clips.value.empty()) return fail(o.in + " has no animation clip to edit");
   int c = 0;
-  if (!o.clip.empty()) {
+  if (!o.clip.empty() && o.keys.empty() && o.bvh.empty()) {
     c = anim::findClip(clips.value, o.clip);
     if (c < 0) return fail("no clip named '" + o.clip + "'");
   }
@@ -313,6 +334,9 @@ void addEditCommand(CLI::App& app, int& exitCode) {
       "The progress bar (stderr) shows only on a terminal.");
   cmd->add_option("IN", opts->in, "Input scene with a clip")->required();
   cmd->add_option("--clip", opts->clip, "Clip to edit (TimeSensor DEF / HAnimMotion name)");
+  cmd->add_option("--keys", opts->keys,
+                  "Edit the clip of this key file (docs/key-files.md) played on IN's humanoid");
+  cmd->add_option("--bvh", opts->bvh, "Edit this BVH motion, retargeted onto IN's humanoid");
   cmd->add_option("--constrain", opts->constrain, "A constraint SPEC (repeatable)");
   cmd->add_flag("--walk", opts->walk, "Plant the support foot of a walk (contact detection)");
   cmd->add_option("--fps", opts->fps, "Frames per second (default: the clip's keys, else 30)");

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "anim/clip_write.h"
+#include "anim/key_file.h"
 #include "anim/sample.h"
 #include "anim/scene_animation.h"
 #include "hanim/humanoid.h"
@@ -106,4 +107,59 @@ TEST_CASE("hanim edit: bad specs are usage errors") {
     CHECK(r.exitCode == 2);
     CHECK(r.err.find("error") != std::string::npos);
   }
+}
+
+// The clip to edit can come from a key file or a BVH file, played on IN's humanoid.
+TEST_CASE("hanim edit takes the clip of a key file or of a BVH file") {
+  const std::string model = (test::sourceDir() / "models/loa1_humanoid.x3d").string();
+  const std::string keys = (test::sourceDir() / "models/loa1_walk.keys.json").string();
+  const std::string out = (std::filesystem::temp_directory_path() / "hanim_edit_keys.x3d").string();
+  std::filesystem::remove(out);
+  auto r = runHanim("edit " + shellQuote(model) + " --keys " + shellQuote(keys) +
+                    " --constrain l_talocrural:plant@0:p1 --fps 30 --json -o " + shellQuote(out));
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["constraints"].size() == 1);
+  CHECK(j["constraints"][0]["max_position_error"].get<double>() < 1e-3);
+
+  // Independently: the key file's own walk moves the left ankle; the edited one keeps it.
+  parser::ReadResult s = parser::readScene(out);
+  REQUIRE(s.ok());
+  Result<Humanoid> h = buildHumanoid(s.scene);
+  REQUIRE(h.ok());
+  Result<anim::Clip> original = anim::readKeyFile(keys, h.value);
+  REQUIRE(original.ok());
+  auto clips = anim::extractClips(s.scene, h.value);
+  const int edited = anim::findClip(clips.value, j["edited_clip"].get<std::string>());
+  REQUIRE(edited >= 0);
+  const ik::Effector foot = *ik::findEffector(h.value, "l_talocrural");
+  const Vec3 at0 = [&] {
+    Pose p = restPose(h.value);
+    anim::sampleClipAtFraction(h.value, original.value, 0, p);
+    return ik::effectorPosition(h.value, p, foot);
+  }();
+  double worst = 0, originalMove = 0;
+  for (int k = 0; k <= 40; ++k) {
+    Pose p = restPose(h.value), o = restPose(h.value);
+    anim::sampleClipAtFraction(h.value, clips.value[edited], k / 40.0, p);
+    anim::sampleClipAtFraction(h.value, original.value, k / 40.0, o);
+    worst = std::max(worst, (ik::effectorPosition(h.value, p, foot) - at0).norm());
+    originalMove = std::max(originalMove, (ik::effectorPosition(h.value, o, foot) - at0).norm());
+  }
+  CHECK(originalMove > 0.05);
+  CHECK(worst < 2e-3);
+
+  const auto bvh = test::external("pybvh/cmu_12_01_walk.bvh");
+  if (!std::filesystem::exists(bvh)) return;
+  const std::string out2 = (std::filesystem::temp_directory_path() / "hanim_edit_bvh.x3d").string();
+  std::filesystem::remove(out2);
+  r = runHanim("edit " + shellQuote(model) + " --bvh " + shellQuote(bvh.string()) +
+               " --walk --json -o " + shellQuote(out2));
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  const auto jb = nlohmann::json::parse(r.out);
+  CHECK(jb["frames"].get<int>() > 100);
+  parser::ReadResult s2 = parser::readScene(out2);
+  CHECK(s2.ok());
 }
