@@ -13,26 +13,17 @@
 #include "anim_read.h"
 #include "hanim/pose_file.h"
 #include "tests/support/paths.h"
+#include "tests/support/rotations.h"
 
 using namespace hanim;
 using namespace hanim::anim;
+using hanim::test::rad;
+using hanim::test::rx;
+using hanim::test::ry;
+using hanim::test::rz;
 
 namespace {
 
-double rad(double d) { return d * std::numbers::pi / 180; }
-// Elementary rotation matrices written out (not through Eigen's AngleAxis).
-Eigen::Matrix3d rx(double d) {
-  const double c = std::cos(rad(d)), s = std::sin(rad(d));
-  return (Eigen::Matrix3d() << 1, 0, 0, 0, c, -s, 0, s, c).finished();
-}
-Eigen::Matrix3d ry(double d) {
-  const double c = std::cos(rad(d)), s = std::sin(rad(d));
-  return (Eigen::Matrix3d() << c, 0, s, 0, 1, 0, -s, 0, c).finished();
-}
-Eigen::Matrix3d rz(double d) {
-  const double c = std::cos(rad(d)), s = std::sin(rad(d));
-  return (Eigen::Matrix3d() << c, -s, 0, s, c, 0, 0, 0, 1).finished();
-}
 double distance(const Quat& q, const Eigen::Matrix3d& m) {
   return (q.toRotationMatrix() - m).cwiseAbs().maxCoeff();
 }
