@@ -88,7 +88,6 @@ Vec3 sampleVector(const Track& track, double fraction, std::uint32_t* cursor) {
 
 void sampleClipAtFraction(const Humanoid& h, const Clip& clip, double fraction, Pose& pose,
                           SampleCache* cache) {
-  (void)h;
   std::uint32_t* cursors = nullptr;
   if (cache) {
     if (cache->clip != &clip || cache->cursors.size() != clip.tracks.size()) {
@@ -115,6 +114,24 @@ void sampleClipAtFraction(const Humanoid& h, const Clip& clip, double fraction, 
         case ChannelField::Scale:
           if (t.index < static_cast<int>(pose.scale.size()))
             pose.scale[t.index] = sampleVector(t, fraction, c);
+          break;
+      }
+    } else if (t.target == ChannelTarget::Site) {
+      if (t.index < 0 || t.index >= static_cast<int>(h.sites.size())) continue;
+      if (pose.sites.size() != h.sites.size()) {  // a pose without site fields: as authored
+        pose.sites.clear();
+        for (const Site& site : h.sites) pose.sites.push_back(site.local);
+      }
+      TransformFields& f = pose.sites[static_cast<std::size_t>(t.index)];
+      switch (t.field) {
+        case ChannelField::Rotation:
+          f.rotation = sampleRotation(t, fraction, c);
+          break;
+        case ChannelField::Translation:
+          f.translation = sampleVector(t, fraction, c);
+          break;
+        case ChannelField::Scale:
+          f.scale = sampleVector(t, fraction, c);
           break;
       }
     } else if (t.target == ChannelTarget::Humanoid) {

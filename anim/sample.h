@@ -33,9 +33,10 @@ Vec3 sampleVector(const Track& track, double fraction, std::uint32_t* cursor = n
 Quat slerpShortest(const Quat& a, const Quat& b, double w);
 
 // Writes the channels the clip drives at a cycle fraction: joint rotation / translation /
-// scale, and the Humanoid's own transform. Segment and Site tracks are not part of a Pose and
-// are skipped (evaluate them with sampleRotation / sampleVector). Tracks whose index is out
-// of the pose's range are skipped.
+// scale, the Humanoid's own transform, and a Site's own translation / rotation / scale
+// (Pose::sites, filled from the authored fields when the pose has none; FK then moves the
+// site). Segment tracks are skipped: an H-Anim segment has no transform of its own (evaluate
+// them with sampleRotation / sampleVector). Tracks whose index is out of range are skipped.
 void sampleClipAtFraction(const Humanoid& h, const Clip& clip, double fraction, Pose& pose,
                           SampleCache* cache = nullptr);
 

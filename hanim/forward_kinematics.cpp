@@ -60,7 +60,8 @@ bool computeGlobals(const Humanoid& h, const Pose& pose, Globals& out) {
   }
   for (std::size_t s = 0; s < h.sites.size(); ++s) {
     const Site& site = h.sites[s];
-    Affine m = site.offset * x3dTransform(site.local);
+    const bool posed = pose.sites.size() == h.sites.size();
+    Affine m = site.offset * x3dTransform(posed ? pose.sites[s] : site.local);
     if (site.joint >= 0) m = out.joints[site.joint] * m;
     out.sites[s] = m.translation();
     out.worldSites[s] = w * out.sites[s];

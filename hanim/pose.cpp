@@ -14,6 +14,8 @@ Pose restPose(const Humanoid& h) {
     p.scale.push_back(j.rest.scale);
   }
   p.humanoid = h.transform;
+  p.sites.reserve(h.sites.size());
+  for (const Site& site : h.sites) p.sites.push_back(site.local);
   return p;
 }
 

@@ -15,6 +15,9 @@ struct Pose {
   std::vector<Quat> rotation;  // unit quaternions
   std::vector<Vec3> scale;
   TransformFields humanoid;  // the Humanoid node's translation/rotation/scale/... fields
+  // Per Humanoid::sites, the site's own transform fields (an animation may drive them); empty
+  // means "as authored" (restPose fills them in).
+  std::vector<TransformFields> sites;
 
   int jointCount() const { return static_cast<int>(rotation.size()); }
 };

@@ -7,6 +7,9 @@
 #include <numbers>
 
 #include "anim_read.h"
+#include "hanim/forward_kinematics.h"
+#include "hanim/humanoid.h"
+#include "parser/read.h"
 
 using namespace hanim;
 using namespace hanim::anim;
@@ -154,3 +157,37 @@ DEF H HAnimHumanoid {
   }
 
 }  // TEST_SUITE
+
+// A Site's own fields can be animated (a ROUTE into HAnimSite.set_translation): the sampled
+// pose carries them and forward kinematics moves the site with them.
+TEST_CASE("site tracks move the site in forward kinematics") {
+  hanim::parser::ReadResult r = hanim::parser::readSceneFromMemory(R"(#X3D V4.0 utf8
+PROFILE Immersive
+COMPONENT HAnim:1
+HAnimHumanoid { skeleton [ DEF R HAnimJoint { name "humanoid_root" center 0 1 0
+  children HAnimSegment { name "sacrum" children DEF S HAnimSite { name "crotch_pt" translation 0 1 0 } } } ] }
+)",
+                                                                   "site.x3dv");
+  REQUIRE(r.ok());
+  hanim::Result<hanim::Humanoid> h = hanim::buildHumanoid(r.scene);
+  REQUIRE(h.ok());
+  REQUIRE(h.value.sites.size() == 1);
+  hanim::anim::Clip clip;
+  hanim::anim::Track t;
+  t.target = hanim::anim::ChannelTarget::Site;
+  t.index = 0;
+  t.field = hanim::anim::ChannelField::Translation;
+  t.keys = {0, 1};
+  t.vectors = {hanim::Vec3(0, 1, 0), hanim::Vec3(2, 1, 0)};
+  clip.tracks.push_back(t);
+  hanim::Pose p = hanim::identityPose(h.value);  // no site fields: filled in as authored
+  hanim::anim::sampleClipAtFraction(h.value, clip, 0.25, p);
+  hanim::Globals g;
+  REQUIRE(hanim::computeGlobals(h.value, p, g));
+  // x = 0 + 0.25 · 2 = 0.5 (linear), y = 1 (the site's own), the joint at rest.
+  CHECK(g.sites[0].x() == doctest::Approx(0.5));
+  CHECK(g.sites[0].y() == doctest::Approx(1.0));
+  hanim::Globals rest;
+  REQUIRE(hanim::computeGlobals(h.value, hanim::restPose(h.value), rest));
+  CHECK(rest.sites[0].x() == doctest::Approx(0.0));
+}
