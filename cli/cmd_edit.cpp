@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
 #include "cli/humanoid_input.h"
+#include "cli/number_list.h"
 #include "cli/output_file.h"
 #include "cli/progress_bar.h"
 #include "hanim/humanoid.h"
@@ -31,22 +32,6 @@ struct Opts {
   bool json = false, walk = false;
   double fps = 0, maxJointSpeed = 15, maxRootSpeed = 10;
 };
-
-std::optional<std::vector<double>> numbers(const std::string& s, char sep = ',') {
-  std::vector<double> v;
-  std::string item;
-  std::stringstream in(s);
-  while (std::getline(in, item, sep)) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (used != item.size() || !std::isfinite(v.back())) return std::nullopt;
-    } catch (...) {
-      return std::nullopt;
-    }
-  }
-  return v;
-}
 
 // POINT:TARGET[:pN][:fade=IN[,OUT]][:from=T][:to=T]  (see the verb's footer)
 std::optional<ik::EditConstraint> parseSpec(const Humanoid& h, const std::string& spec,
@@ -79,7 +64,7 @@ std::optional<ik::EditConstraint> parseSpec(const Humanoid& h, const std::string
   if (target == "plant" || target.compare(0, 6, "plant@") == 0) {
     c.target = ik::TargetKind::Plant;
     if (target.size() > 6) {
-      const auto t = numbers(target.substr(6));
+      const auto t = parseNumberList(target.substr(6));
       if (!t || t->size() != 1) {
         error = "plant@T needs a time in seconds";
         return std::nullopt;
@@ -87,7 +72,7 @@ std::optional<ik::EditConstraint> parseSpec(const Humanoid& h, const std::string
       c.plantTime = (*t)[0];
     }
   } else if (auto v = value(target, "target")) {
-    const auto n = numbers(*v);
+    const auto n = parseNumberList(*v);
     if (!n || (n->size() != 3 && n->size() != 7)) {
       error = "target= needs x,y,z or x,y,z,ax,ay,az,angle";
       return std::nullopt;
@@ -103,7 +88,7 @@ std::optional<ik::EditConstraint> parseSpec(const Humanoid& h, const std::string
       c.orientation = quaternionFromAxisAngle((*n)[3], (*n)[4], (*n)[5], (*n)[6]);
     }
   } else if (auto o = value(target, "orient")) {
-    const auto n = numbers(*o);
+    const auto n = parseNumberList(*o);
     if (!n || n->size() != 4) {
       error = "orient= needs ax,ay,az,angle";
       return std::nullopt;
@@ -120,7 +105,7 @@ std::optional<ik::EditConstraint> parseSpec(const Humanoid& h, const std::string
     std::stringstream keys(*p);
     std::string key;
     while (std::getline(keys, key, ';')) {
-      const auto n = numbers(key);
+      const auto n = parseNumberList(key);
       if (!n || n->size() != 4) {
         error = "path= needs t,x,y,z;t,x,y,z;… (times ascending)";
         return std::nullopt;
@@ -143,14 +128,14 @@ std::optional<ik::EditConstraint> parseSpec(const Humanoid& h, const std::string
   for (std::size_t i = 2; i < parts.size(); ++i) {
     const std::string& s = parts[i];
     if (s.size() >= 2 && s[0] == 'p' && std::isdigit(static_cast<unsigned char>(s[1]))) {
-      const auto n = numbers(s.substr(1));
+      const auto n = parseNumberList(s.substr(1));
       if (!n || n->size() != 1 || (*n)[0] < 1 || (*n)[0] != std::floor((*n)[0])) {
         error = "priority pN needs an integer N ≥ 1";
         return std::nullopt;
       }
       c.priority = static_cast<int>((*n)[0]);
     } else if (auto f = value(s, "fade")) {
-      const auto n = numbers(*f);
+      const auto n = parseNumberList(*f);
       if (!n || n->empty() || n->size() > 2 || (*n)[0] < 0 || n->back() < 0) {
         error = "fade= needs IN or IN,OUT seconds ≥ 0";
         return std::nullopt;
@@ -158,14 +143,14 @@ std::optional<ik::EditConstraint> parseSpec(const Humanoid& h, const std::string
       c.fadeIn = (*n)[0];
       c.fadeOut = n->back();
     } else if (auto a = value(s, "from")) {
-      const auto n = numbers(*a);
+      const auto n = parseNumberList(*a);
       if (!n || n->size() != 1) {
         error = "from= needs a time";
         return std::nullopt;
       }
       c.start = (*n)[0];
     } else if (auto b = value(s, "to")) {
-      const auto n = numbers(*b);
+      const auto n = parseNumberList(*b);
       if (!n || n->size() != 1) {
         error = "to= needs a time";
         return std::nullopt;

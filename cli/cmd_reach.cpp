@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
 #include "cli/humanoid_input.h"
+#include "cli/number_list.h"
 #include "cli/output_file.h"
 #include "hanim/humanoid.h"
 #include "ik/fixed_points.h"
@@ -26,22 +27,6 @@ struct Opts {
   bool root = false, json = false;
   int restarts = 10, maxIterations = 0;
 };
-
-std::optional<std::vector<double>> parseNumbers(const std::string& s) {
-  std::vector<double> v;
-  std::string item;
-  std::stringstream in(s);
-  while (std::getline(in, item, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (used != item.size() || !std::isfinite(v.back())) return std::nullopt;
-    } catch (...) {
-      return std::nullopt;
-    }
-  }
-  return v;
-}
 
 std::string jointLabel(const Joint& j) { return j.name.empty() ? j.def : j.name; }
 
@@ -76,7 +61,7 @@ int run(const Opts& o) {
     std::cerr << "hanim reach: error: " << msg << '\n';
     return kExitUnreadable;
   };
-  const std::optional<std::vector<double>> target = parseNumbers(o.target);
+  const std::optional<std::vector<double>> target = parseNumberList(o.target);
   if (!target || (target->size() != 3 && target->size() != 7))
     return fail("--target needs x,y,z or x,y,z,ax,ay,az,angle");
   const std::optional<ik::Method> method = ik::parseMethod(o.method);
