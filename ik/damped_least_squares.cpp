@@ -27,9 +27,15 @@ void solveLevel(IkLevel& lv, Eigen::MatrixXd& projector, Eigen::VectorXd& step,
   const double muMax = std::max(mu.maxCoeff(), 0.0);
   const double tol = 1e-12 * std::max(1.0, muMax);
   lv.tmp.noalias() = u.transpose() * lv.r;
+  // The damping also shrinks with this level's error (as Levenberg–Marquardt's does, Sugihara
+  // 2011): far from the target it tames the near-singular directions, close to it those
+  // directions are what is left to do, and undamped they converge in a few steps instead of
+  // creeping (a pelvis moved by knees near straight, in the null space of fixed feet: ratio
+  // 0.98 per iteration with full damping). The step stays bounded: about √|r| at σ ≈ √|r|.
+  const double errorScale = std::min(1.0, lv.r.norm() / options.maxPositionStep);
   for (Eigen::Index i = 0; i < mu.size(); ++i) {
     const double s2 = std::max(mu[i], 0.0);
-    const double den = s2 + damping2(s2, options);
+    const double den = s2 + errorScale * damping2(s2, options);
     lv.tmp[i] = den > tol ? lv.tmp[i] / den : 0;
   }
   lv.tmp2.noalias() = u * lv.tmp;

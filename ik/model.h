@@ -78,6 +78,7 @@ struct IkData {
   std::vector<double> subtreeMass;
   std::vector<Vec3> subtreeMoment;
   std::vector<double> levelError, backupLevelError;  // per level: weighted error sum
+  std::vector<std::uint8_t> levelHeld;               // per level: within tolerance (scratch)
   IkLmScratch lm;
 };
 

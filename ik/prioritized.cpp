@@ -13,11 +13,12 @@ void solveLevel(IkLevel& lv, Eigen::MatrixXd& projector, Eigen::VectorXd& step,
                 const SolveOptions& options, bool project);
 
 void cascadeStep(const IkModel& model, std::span<const Task> /*tasks*/, IkData& data,
-                 const SolveOptions& options, bool prioritized) {
+                 const SolveOptions& options, bool prioritized, int levelLimit) {
   const int n = model.dofs.size();
   std::fill(data.active.begin(), data.active.end(), 1);
   data.fixedStep.setZero();
-  const int levelCount = static_cast<int>(data.levels.size());
+  int levelCount = static_cast<int>(data.levels.size());
+  if (levelLimit >= 0) levelCount = std::min(levelCount, levelLimit);
   for (int pass = 0; pass <= n; ++pass) {
     data.step = data.fixedStep;
     data.projector.setZero();

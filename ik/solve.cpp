@@ -293,6 +293,39 @@ IkResult solve(const IkModel& model, std::span<const Task> tasks, IkData& data,
 
 namespace {
 
+// After a prioritized step: the leading levels that were within tolerance before it (`before`,
+// the residuals the step started from) are brought back within tolerance by up to
+// kRestoreSteps steps of those levels alone. A lower level's null-space step leaves them a
+// second-order drift (|dq|²); without the restoration that drift, once above tolerance, would
+// have to shrink at every later step (the lexicographic test), and a level below a drifting one
+// then crept in ever smaller steps (feet on level 1 stalled a pelvis drag on level 2). The
+// restoration moves in the row space of the held levels only, so the lower level is judged
+// on where the held levels are satisfied.
+void restoreHeldLevels(const IkModel& model, std::span<const Task> tasks, IkData& data,
+                       const SolveOptions& options, IkResult& before) {
+  constexpr int kRestoreSteps = 3;
+  const int levelCount = static_cast<int>(data.levels.size());
+  if (levelCount < 2) return;
+  std::vector<std::uint8_t>& reached = data.levelHeld;
+  reached.assign(static_cast<std::size_t>(levelCount), 1);
+  for (std::size_t t = 0; t < tasks.size(); ++t)
+    if (!before.residuals[t].reached) reached[data.taskLevel[t]] = 0;
+  int held = 0;
+  while (held < levelCount - 1 && reached[held]) ++held;
+  if (held == 0) return;
+  for (int step = 0; step < kRestoreSteps; ++step) {
+    detail::computeResiduals(model, tasks, data, options, before.residuals);
+    bool ok = true;
+    for (std::size_t t = 0; t < tasks.size(); ++t)
+      if (data.taskLevel[t] < held && !before.residuals[t].reached) ok = false;
+    if (ok) return;
+    detail::buildSystem(model, tasks, data, options);
+    detail::cascadeStep(model, tasks, data, options, true, held);
+    detail::applyStep(model, data, data.step, options);
+    detail::updateKinematics(model, tasks, data);
+  }
+}
+
 IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& data,
                    const SolveOptions& options, const Deadline& deadline) {
   IkResult result;
@@ -347,6 +380,7 @@ IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& da
     }
     bool hardReached = true;
     for (const TaskResidual& r : result.residuals) hardReached &= r.reached;
+
     const double old = history[static_cast<std::size_t>(it % window)];
     const bool stalled = it >= window && old - total <= options.stallTolerance * (1 + old);
     history[static_cast<std::size_t>(it % window)] = total;
@@ -380,6 +414,7 @@ IkResult solveOnce(const IkModel& model, std::span<const Task> tasks, IkData& da
         break;
     }
     detail::updateKinematics(model, tasks, data);
+    if (method == Method::Prioritized) restoreHeldLevels(model, tasks, data, options, result);
   }
   result.iterations = it;
   result.status = statusOf(tasks, result.residuals);

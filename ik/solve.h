@@ -12,12 +12,16 @@
 //   Transpose   Jacobian transpose, dq = α Jᵀe with Buss's α = ⟨e, JJᵀe⟩ / |JJᵀe|². All tasks
 //               stacked by weight; priorities ignored.
 //   Dls         damped least squares, dq = Jᵀ(JJᵀ + λ²I)⁻¹e, λ adaptive (Nakamura &
-//               Hanafusa / Chiaverini): λ² = λmax² (1 − (σmin/ε)²) when σmin < ε, else 0.
+//               Hanafusa / Chiaverini): λ² = λmax² (1 − (σ/ε)²) per direction with σ < ε,
+//               else 0, times min(1, |e| / maxPositionStep) (less damping near the target).
 //               All tasks stacked by weight; limits by clamping after the step.
 //   Prioritized Baerlocher & Boulic: level k solved with a damped pseudo-inverse of J_k P_{k−1}
 //               on the error left by levels 1..k−1, P_k = P_{k−1} − (J_k P_{k−1})⁺(J_k P_{k−1});
 //               DOFs whose step would cross a limit are clamped to it, dropped from the
-//               active set, and the whole cascade is solved again.
+//               active set, and the whole cascade is solved again. After each step the
+//               leading levels that were within tolerance before it and drifted out (the
+//               second-order drift of a lower level's null-space step) are restored by up to
+//               3 steps of those levels alone.
 //   Lm          Levenberg–Marquardt (ik/levenberg_marquardt.cpp): all position / orientation /
 //               frame / centre-of-mass tasks stacked by weight (position rows divided by the
 //               chain's length so metres and radians weigh alike), damping λ = μ (½|e|² + λ₀) after

@@ -40,9 +40,10 @@ void followDof(const IkModel& model, std::span<const Task> tasks, IkData& data, 
 double postureError(const IkModel& model, const IkData& data, const Task& task, int dof);
 
 // One step of the damped cascade (Dls: one level, clamp after; Prioritized: levels + clamping
-// loop). Leaves dq in data.step.
+// loop). Leaves dq in data.step. levelLimit >= 0: only the first levelLimit levels (the
+// restoration of the levels above, after a step: solve.cpp).
 void cascadeStep(const IkModel& model, std::span<const Task> tasks, IkData& data,
-                 const SolveOptions& options, bool prioritized);
+                 const SolveOptions& options, bool prioritized, int levelLimit = -1);
 // Jacobian transpose step into data.step.
 void transposeStep(const IkModel& model, IkData& data);
 // Sequential sweeps: apply their changes directly.
