@@ -5,10 +5,6 @@
 #include "ik/fixed_points.h"
 
 namespace hanim::viewer {
-namespace {
-constexpr double kFootWeight = 10;
-}  // namespace
-
 std::optional<ik::Effector> siteEffector(const Humanoid& h, int site) {
   if (site < 0 || site >= static_cast<int>(h.sites.size())) return std::nullopt;
   const Site& s = h.sites[site];
@@ -55,17 +51,11 @@ DragSession startDrag(const Humanoid& h, const Pose& pose, const ik::Effector& e
   }
   drag.model = ik::makeIkModel(h, dofs);
   drag.data = ik::makeIkData(drag.model);
-  drag.tasks.push_back(ik::positionTask(effector, ik::effectorPosition(h, pose, effector), 1));
-  for (int j : feet)
-    drag.tasks.push_back(ik::fixedPointTask(h, pose, ik::jointCentre(h, j), 1, kFootWeight));
-  // Prioritized, on one level. With the feet on level 1 and the effector on level 2 it stalled
-  // on the commonest feet-fixed drag, the pelvis straight down: from straight legs it did not
-  // move at all (the hip-to-ankle distance does not change to first order when a straight knee
-  // bends), and from knees bent 0.17 rad it gained under 1 mm per 60 iterations (still 9 cm
-  // short on the course skeleton after the ik-edit level fix). All on one level, the feet
-  // weighted 10, it reached the target (10 cm down in 1 cm moves) with the ankles held to
-  // 1e-7 m: the feet may drift while the legs leave the singularity, and their weight takes
-  // them back.
+  // Fixed feet are priority level 1 and the effector level 2: the dragged point never pulls a
+  // foot, even when it is dragged out of reach (tests/ik/feet_priority_test.cpp: reached).
+  drag.tasks.push_back(
+      ik::positionTask(effector, ik::effectorPosition(h, pose, effector), feet.empty() ? 1 : 2));
+  for (int j : feet) drag.tasks.push_back(ik::fixedPointTask(h, pose, ik::jointCentre(h, j), 1));
   drag.options.method = ik::Method::Prioritized;
   drag.options.maxIterations = 60;
   return drag;

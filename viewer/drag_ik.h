@@ -37,8 +37,8 @@ struct DragSession {
 
 // Without fixed feet the DOFs are the effector's chain up to, not including, the root (as
 // `hanim reach` does); with fixed feet the whole body, the root's rotation and translation
-// included, the ankles held where they are in `pose` (weight 10, on the effector's level:
-// drag_ik.cpp says why). Solved by Prioritized. `pose` is the pose at the start of the drag.
+// included, the ankles held where they are in `pose` on priority level 1, the effector on
+// level 2. Solved by Prioritized. `pose` is the pose at the start of the drag.
 DragSession startDrag(const Humanoid& h, const Pose& pose, const ik::Effector& effector,
                       bool feetFixed);
 

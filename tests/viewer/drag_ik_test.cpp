@@ -52,11 +52,31 @@ TEST_CASE("dragging the root down with the feet fixed: the legs bend, the ankles
     r = dragTo(drag, root - Vec3(0, 0.01 * step, 0), pose);
   }
   INFO(ik::statusName(r.status), " ", r.message);
-  CHECK((centre(h, pose, "humanoid_root") - (root - Vec3(0, 0.1, 0))).norm() < 2e-3);
+  CHECK(r.status == ik::IkStatus::Reached);
+  CHECK((centre(h, pose, "humanoid_root") - (root - Vec3(0, 0.1, 0))).norm() < 1e-4);
   for (const char* ankle : {"l_talocrural", "r_talocrural"})
-    CHECK((centre(h, pose, ankle) - centre(h, restPose(h), ankle)).norm() < 1e-3);
+    CHECK((centre(h, pose, ankle) - centre(h, restPose(h), ankle)).norm() < 1e-4);
   // The knees bent to lower the hips.
   CHECK(pose.rotation[h.findJoint("l_knee")].angularDistance(Quat::Identity()) > 0.2);
+}
+
+TEST_CASE("a hand dragged out of reach with the feet fixed does not pull the feet") {
+  const test::LoadedModel model = test::loadModel(test::sourceDir() / "models/loa1_humanoid.x3d");
+  const Humanoid& h = model.humanoid;
+  Pose pose = restPose(h);
+  const Vec3 start = centre(h, pose, "r_radiocarpal");
+  DragSession drag = startDrag(h, pose, ik::jointCentre(h, h.findJoint("r_radiocarpal")), true);
+  REQUIRE_MESSAGE(drag.ok(), drag.error);
+  // 2 m forward: out of reach while both ankles stay (the arm and the leaning body are shorter).
+  ik::IkResult r;
+  for (int step = 1; step <= 10; ++step) {
+    r = dragTo(drag, start + Vec3(0, 0, 0.2 * step), pose);
+    for (const char* ankle : {"l_talocrural", "r_talocrural"})
+      CHECK((centre(h, pose, ankle) - centre(h, restPose(h), ankle)).norm() < 1e-4);
+  }
+  CHECK(r.status == ik::IkStatus::Degraded);  // the feet (level 1) held, the hand (2) short
+  // It did reach forward: the hand went more than 30 cm towards the target.
+  CHECK(centre(h, pose, "r_radiocarpal").z() > start.z() + 0.3);
 }
 
 TEST_CASE("a site is dragged like a joint; a humanoid without ankles cannot fix its feet") {
