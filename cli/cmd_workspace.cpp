@@ -1,6 +1,7 @@
 // hanim workspace FILE --chain FROM..TO [--tip NAME] [--dextrous] [--samples N] [--grid N]
-//   [--voxel SIZE] [-o OUT.x3d] [--json]: the sampled reachable (and dextrous) workspace of a
-//   chain, written as X3D PointSets of voxel centres (optionally boxes) added to the scene.
+//   [--voxel SIZE] [-o OUT.x3d] [--json]: the sampled reachable (and dextrous, by IK per voxel)
+//   workspace of a chain, written as X3D PointSets of voxel centres (optionally boxes) added to
+//   the scene.
 #include <cmath>
 #include <iostream>
 
@@ -22,8 +23,9 @@ namespace {
 struct Opts {
   std::string file, chain, tip;
   OutputPath out;
-  bool dextrous = false, json = false, boxes = false, cloudOnly = false;
-  int samples = 100000, grid = 0, cells = 0;
+  bool dextrous = false, sampledDextrous = false, json = false, boxes = false, cloudOnly = false;
+  int samples = 100000, grid = 0, cells = 0, candidates = 0, seeds = 3;
+  double positionTolerance = 0, orientationTolerance = 1e-3;
   double voxel = 0;
   unsigned seed = 1;
 };
@@ -104,8 +106,13 @@ int run(const Opts& o) {
   const std::size_t dots = o.chain.find("..");
   if (dots == std::string::npos || dots == 0 || dots + 2 >= o.chain.size())
     return fail("--chain needs FROM..TO (two joint names)");
-  if (o.samples < 0 || o.grid < 0 || o.voxel < 0 || o.cells < 0)
-    return fail("--samples, --grid, --voxel and --cells must not be negative");
+  if (o.samples < 0 || o.grid < 0 || o.voxel < 0 || o.cells < 0 || o.candidates < 0 ||
+      o.positionTolerance < 0)
+    return fail(
+        "--samples, --grid, --voxel, --cells, --candidates and --position-tolerance must not be "
+        "negative");
+  if (o.seeds < 1) return fail("--seeds must be at least 1");
+  if (!(o.orientationTolerance > 0)) return fail("--orientation-tolerance must be > 0");
   if (o.samples == 0 && o.grid < 2) return fail("nothing to sample (--samples 0 and no --grid)");
   std::optional<parser::Encoding> enc;
   if (!o.out.path.empty()) {
@@ -137,16 +144,29 @@ int run(const Opts& o) {
     if (!tip) return fail("no joint or site named '" + o.tip + "' (--tip)");
   }
 
-  ProgressBar bar("workspace");
-  const ik::WorkspaceResult w = ik::sampleWorkspace(
-      h, from, to, tip,
-      {.samples = o.samples,
-       .gridPerDof = o.grid,
-       .voxel = o.voxel,
-       .orientationCells = o.cells,
-       .seed = o.seed},
-      nullptr, [&](long long done, long long total) { bar.update(done, total); });
+  ProgressBar bar("workspace"), dextrousBar("dextrous (IK)");
+  const ik::WorkspaceResult w =
+      ik::sampleWorkspace(h, from, to, tip,
+                          {.samples = o.samples,
+                           .gridPerDof = o.grid,
+                           .voxel = o.voxel,
+                           .orientationCells = o.cells,
+                           .seed = o.seed,
+                           .refineDextrous = o.dextrous && !o.sampledDextrous,
+                           .refineCandidates = o.candidates,
+                           .refineSeeds = o.seeds,
+                           .refinePositionTolerance = o.positionTolerance,
+                           .refineOrientationTolerance = o.orientationTolerance},
+                          nullptr, [&](ik::WorkspacePhase phase, long long done, long long total) {
+                            if (phase == ik::WorkspacePhase::Sampling) {
+                              bar.update(done, total);
+                            } else {
+                              bar.finish();
+                              dextrousBar.update(done, total);
+                            }
+                          });
   bar.finish();
+  dextrousBar.finish();
   if (!w.ok()) return fail(w.error);
 
   std::vector<Vec3> reachable, dextrous;
@@ -195,14 +215,26 @@ int run(const Opts& o) {
                         {"base", vec(w.base)},
                         {"min_distance", w.minDistance},
                         {"max_distance", w.maxDistance},
-                        {"samples_per_voxel", w.samplesPerVoxel}};
+                        {"samples_per_voxel", w.samplesPerVoxel},
+                        {"seconds", {{"sampling", w.samplingSeconds}}}};
     for (int jj : w.joints)
       j["chain"].push_back(h.joints[jj].name.empty() ? h.joints[jj].def : h.joints[jj].name);
     if (w.dimension == 2) j["plane_normal"] = vec(w.planeNormal);
-    if (o.dextrous)
-      j["dextrous"] = {{"orientation_cells", w.orientationCells},
+    if (o.dextrous) {
+      j["dextrous"] = {{"method", w.refined ? "ik" : "sampling"},
+                       {"orientation_cells", w.orientationCells},
                        {"voxels", w.dextrousVoxels},
                        {w.dimension == 2 ? "area" : "volume", w.dextrousMeasure}};
+      if (w.refined) {
+        j["dextrous"]["candidates"] = w.candidates;
+        j["dextrous"]["ik_solves"] = w.ikSolves;
+        j["dextrous"]["seeds"] = o.seeds;
+        j["dextrous"]["position_tolerance"] = w.positionTolerance;
+        j["dextrous"]["orientation_tolerance"] = w.orientationTolerance;
+        j["dextrous"]["seconds"] = w.dextrousSeconds;
+        j["seconds"]["dextrous"] = w.dextrousSeconds;
+      }
+    }
     std::cout << j.dump(2) << '\n';
   } else {
     std::cout << "chain " << fromName << ".." << toName << " (" << w.joints.size() << " joints, "
@@ -213,7 +245,14 @@ int run(const Opts& o) {
     std::cout << "bounding box: " << w.boxMin.transpose() << "  to  " << w.boxMax.transpose()
               << "\ndistance from " << fromName << ": " << w.minDistance << " .. " << w.maxDistance
               << " m\n";
-    if (o.dextrous)
+    if (o.dextrous && w.refined)
+      std::cout << "dextrous " << (w.dimension == 2 ? "area" : "volume") << ": "
+                << w.dextrousMeasure << ' ' << unit << " (" << w.dextrousVoxels << " of "
+                << w.candidates << " voxels tested reach all " << w.orientationCells
+                << " orientations by IK within " << w.positionTolerance << " m and "
+                << w.orientationTolerance << " rad; " << w.ikSolves << " solves, "
+                << w.dextrousSeconds << " s)\n";
+    else if (o.dextrous)
       std::cout << "dextrous " << (w.dimension == 2 ? "area" : "volume") << ": "
                 << w.dextrousMeasure << ' ' << unit << " (" << w.dextrousVoxels
                 << " voxels reaching all " << w.orientationCells << " orientation cells; "
@@ -230,10 +269,15 @@ void addWorkspaceCommand(CLI::App& app, int& exitCode) {
       "The joints FROM..TO move within their limits (random in-limit poses, plus a grid with\n"
       "--grid); the end point is TO's centre or --tip. End points are binned into voxels of\n"
       "--voxel metres (squares when every rotation axis is parallel: a planar chain, measured\n"
-      "as an area). --dextrous: a voxel is dextrous when its samples reach every one of\n"
-      "--cells orientation cells (36 arcs about the plane normal for a planar chain, 72 cells of\n"
-      "SO(3) otherwise); use many samples. The output scene is the input plus PointSets of the\n"
-      "voxel centres (blue reachable, red dextrous) and, with --boxes, one box per voxel.");
+      "as an area). --dextrous: a voxel is dextrous when IK reaches its centre (within\n"
+      "--position-tolerance, default half the voxel edge) with each of --cells orientations\n"
+      "(the centres of 36 arcs about the plane normal for a planar chain, 72 near-uniform\n"
+      "rotations otherwise; within --orientation-tolerance) from up to --seeds starts; voxels\n"
+      "nearest the base first, --candidates N tests only the N nearest (it takes seconds to\n"
+      "minutes: a progress bar shows on a terminal). --sampled-dextrous: the quick estimate\n"
+      "instead, dextrous when the voxel's own samples fall into every orientation cell (needs\n"
+      "many samples per voxel). The output scene is the input plus PointSets of the voxel\n"
+      "centres (blue reachable, red dextrous) and, with --boxes, one box per voxel.");
   cmd->add_option("FILE", opts->file, "Input scene")->required();
   cmd->add_option("--chain", opts->chain, "FROM..TO: the joints that move")->required();
   cmd->add_option("--tip", opts->tip, "End point: a joint centre or site moving with TO");
@@ -242,12 +286,24 @@ void addWorkspaceCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--grid", opts->grid, "Also a grid of N values per DOF (small chains)");
   cmd->add_option("--voxel", opts->voxel, "Voxel edge in metres (default reach / 40)");
   cmd->add_option("--cells", opts->cells, "Orientation cells for --dextrous");
+  cmd->add_flag("--sampled-dextrous", opts->sampledDextrous,
+                "Dextrous by the samples' orientation cells, not by IK (implies --dextrous)");
+  cmd->add_option("--candidates", opts->candidates,
+                  "--dextrous: test only the N voxels nearest the base (default all)");
+  cmd->add_option("--seeds", opts->seeds, "--dextrous: IK starts per orientation (default 3)");
+  cmd->add_option("--position-tolerance", opts->positionTolerance,
+                  "--dextrous: metres (default half the voxel edge)");
+  cmd->add_option("--orientation-tolerance", opts->orientationTolerance,
+                  "--dextrous: radians (default 0.001)");
   cmd->add_option("--seed", opts->seed, "Random seed (default 1)");
   cmd->add_flag("--boxes", opts->boxes, "Write a box per voxel too");
   cmd->add_flag("--cloud-only", opts->cloudOnly, "Write only the workspace, not the input scene");
   addOutputOptions(cmd, opts->out, "Write the scene with the workspace (.x3d, .x3dv, .wrl)", false);
   cmd->add_flag("--json", opts->json, "Machine-readable report");
-  cmd->callback([opts, &exitCode] { exitCode = run(*opts); });
+  cmd->callback([opts, &exitCode] {
+    if (opts->sampledDextrous) opts->dextrous = true;
+    exitCode = run(*opts);
+  });
 }
 
 HANIM_REGISTER_COMMAND(62, "workspace", addWorkspaceCommand);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -11,6 +12,8 @@
 
 #include "hanim/forward_kinematics.h"
 #include "ik/dofs.h"
+#include "ik/model.h"
+#include "ik/solve.h"
 
 namespace hanim::ik {
 
@@ -54,6 +57,72 @@ Quat randomRotation(std::mt19937_64& rng) {
   return Quat(b * std::cos(u3), a * std::sin(u2), a * std::cos(u2), b * std::sin(u3));
 }
 
+constexpr double kOrientationWeight = 100;
+
+// The IK test of refineDextrous (workspace.h): per candidate voxel, its centre with every
+// orientation in `targets`, from the voxel's own sample pose (`seeds`: per voxel the chain
+// joints' rotations) or the previous orientation's solution, then random restarts.
+void refineDextrous(const Humanoid& h, const Pose& start, const std::vector<Quat>& seeds,
+                    const std::vector<Quat>& targets, const WorkspaceOptions& options,
+                    const WorkspaceProgress& progress, WorkspaceResult& res) {
+  res.refined = true;
+  res.positionTolerance =
+      options.refinePositionTolerance > 0 ? options.refinePositionTolerance : res.voxel / 2;
+  res.orientationTolerance = options.refineOrientationTolerance;
+  for (WorkspaceVoxel& v : res.voxels) v.dextrous = false;
+  std::vector<int> order(res.voxels.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  // Nearest the base first (ties by index, so the order is deterministic).
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return (res.voxels[a].centre - res.base).squaredNorm() <
+           (res.voxels[b].centre - res.base).squaredNorm();
+  });
+  if (options.refineCandidates > 0 &&
+      static_cast<std::size_t>(options.refineCandidates) < order.size())
+    order.resize(static_cast<std::size_t>(options.refineCandidates));
+  res.candidates = static_cast<int>(order.size());
+
+  const IkModel model = makeIkModel(h, {.joints = res.joints});
+  IkData data = makeIkData(model);
+  const SolveOptions solveOptions{.method = Method::Lm,
+                                  .positionTolerance = res.positionTolerance,
+                                  .orientationTolerance = res.orientationTolerance,
+                                  .restarts = std::max(0, options.refineSeeds - 1)};
+  // The orientation weighted 100: when the centre itself is just out of reach (a point of the
+  // voxel is enough), least squares would otherwise tilt the hand to get the tip nearer and
+  // miss the orientation tolerance (its trade-off shrinks by the weight squared).
+  Task tasks[2] = {orientationTask(res.tip, Quat::Identity(), 1, kOrientationWeight),
+                   positionTask(res.tip, Vec3::Zero())};
+  const std::size_t chain = res.joints.size();
+  const int m = static_cast<int>(targets.size());
+  Pose seedPose = start;
+  int firstTried = 0;  // the orientation that failed last
+  const long long total = static_cast<long long>(order.size());
+  const long long every = std::max(1LL, total / 100);
+  for (long long c = 0; c < total; ++c) {
+    WorkspaceVoxel& v = res.voxels[static_cast<std::size_t>(order[c])];
+    for (std::size_t k = 0; k < chain; ++k)
+      seedPose.rotation[res.joints[k]] = seeds[static_cast<std::size_t>(order[c]) * chain + k];
+    setPose(model, seedPose, data);
+    tasks[1].targetPosition = v.centre;
+    v.ikReached = 0;
+    for (int t = 0; t < m; ++t) {
+      const int o = (firstTried + t) % m;
+      tasks[0].targetOrientation = targets[static_cast<std::size_t>(o)];
+      const IkResult r = solve(model, tasks, data, solveOptions);
+      ++res.ikSolves;
+      if (r.status != IkStatus::Reached) {
+        firstTried = o;
+        break;
+      }
+      ++v.ikReached;
+    }
+    v.dextrous = v.ikReached == m;
+    if (progress && ((c + 1) % every == 0 || c + 1 == total))
+      progress(WorkspacePhase::Dextrous, c + 1, total);
+  }
+}
+
 }  // namespace workspace_detail
 }  // namespace
 
@@ -62,6 +131,7 @@ WorkspaceResult sampleWorkspace(const Humanoid& h, int from, int to,
                                 const WorkspaceOptions& options, const Pose* poseIn,
                                 const WorkspaceProgress& progress) {
   using namespace workspace_detail;
+  const auto t0 = std::chrono::steady_clock::now();
   WorkspaceResult res;
   const int n = h.jointCount();
   if (from < 0 || to < 0 || from >= n || to >= n) {
@@ -156,6 +226,7 @@ WorkspaceResult sampleWorkspace(const Humanoid& h, int from, int to,
   Pose pose = start;
   std::vector<Affine> joints(static_cast<std::size_t>(n));
   Bins bins;
+  std::vector<Quat> seeds;  // refinement: per voxel, its first sample's chain rotations
   const Quat restOrientation(restTip.linear());
   res.minDistance = std::numeric_limits<double>::infinity();
   auto record = [&]() {
@@ -178,6 +249,8 @@ WorkspaceResult sampleWorkspace(const Humanoid& h, int from, int to,
                         : Vec3(res.base + res.voxel * Vec3(idx[0], idx[1], idx[2]));
       res.voxels.push_back(v);
       bins.cells.emplace_back(words, 0);
+      if (options.refineDextrous)
+        for (int j : res.joints) seeds.push_back(pose.rotation[j]);
     }
     WorkspaceVoxel& v = res.voxels[static_cast<std::size_t>(it->second)];
     ++v.samples;
@@ -224,7 +297,8 @@ WorkspaceResult sampleWorkspace(const Humanoid& h, int from, int to,
   const long long progressEvery = std::max(1LL, total / 100);
   long long done = 0;
   auto tick = [&] {
-    if (progress && (++done % progressEvery == 0 || done == total)) progress(done, total);
+    if (progress && (++done % progressEvery == 0 || done == total))
+      progress(WorkspacePhase::Sampling, done, total);
   };
   res.points.reserve(static_cast<std::size_t>(total));
 
@@ -297,8 +371,26 @@ WorkspaceResult sampleWorkspace(const Humanoid& h, int from, int to,
     res.dextrousVoxels += res.voxels[v].dextrous;
   }
   res.measure = static_cast<double>(res.voxels.size()) * cellMeasure;
-  res.dextrousMeasure = res.dextrousVoxels * cellMeasure;
   res.samplesPerVoxel = static_cast<double>(res.sampleCount) / res.voxels.size();
+  const auto t1 = std::chrono::steady_clock::now();
+  res.samplingSeconds = std::chrono::duration<double>(t1 - t0).count();
+  if (options.refineDextrous) {
+    // The targets: the orientation cells' centres (planar: the middle of each arc).
+    std::vector<Quat> targets = cellCentres;
+    if (planar)
+      for (int c = 0; c < res.orientationCells; ++c)
+        targets.push_back(
+            (Quat(Eigen::AngleAxisd(-M_PI + 2 * M_PI * (c + 0.5) / res.orientationCells,
+                                    res.planeNormal)) *
+             restOrientation)
+                .normalized());
+    refineDextrous(h, start, seeds, targets, options, progress, res);
+    res.dextrousVoxels = 0;
+    for (const WorkspaceVoxel& v : res.voxels) res.dextrousVoxels += v.dextrous;
+    res.dextrousSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  }
+  res.dextrousMeasure = res.dextrousVoxels * cellMeasure;
   return res;
 }
 

@@ -22,6 +22,18 @@
 //   end point falls in it reach every cell. It is a sampling estimate: a voxel needs far more
 //   samples than cells to qualify (WorkspaceResult::samplesPerVoxel says how many it had); a
 //   planar chain with equal links has exactly its base voxel dextrous, unequal links none.
+// - Dextrous refinement (`refineDextrous`): the sampling test needs far more samples per voxel
+//   than a 3D chain gets (about one per voxel at 100k samples), so instead every candidate
+//   voxel (all reached voxels, or the `refineCandidates` nearest the base) is tested by IK
+//   (Levenberg–Marquardt, ik/solve.h, the chain's DOFs within their limits): its centre with
+//   each orientation-cell centre (the same cells: 36 angles about the plane normal, or the
+//   super-Fibonacci rotations), from `refineSeeds` starts (the voxel's own sample pose or the
+//   previous orientation's solution, then random in-limit poses). It passes an orientation
+//   when the tip ends within `refinePositionTolerance` (default half the voxel edge: a point
+//   of the voxel, roughly) of the centre and within `refineOrientationTolerance` of the
+//   orientation; it is dextrous when it passes them all. A voxel stops at its first failure;
+//   the orientation that failed last is tried first in the next voxel (neighbours usually
+//   fail alike), voxels nearest the base first.
 #pragma once
 
 #include <cstdint>
@@ -41,15 +53,25 @@ struct WorkspaceOptions {
   double voxel = 0;          // voxel edge, metres; 0 = 1/40 of the chain's reach
   int orientationCells = 0;  // 0 = 36 (planar) or 72 (3D)
   std::uint32_t seed = 1;
+  // Dextrous by IK (see above) instead of by the samples' orientation cells.
+  bool refineDextrous = false;
+  int refineCandidates = 0;                  // 0 = every reached voxel; N = the N nearest the base
+  int refineSeeds = 3;                       // IK starts per orientation (≥ 1)
+  double refinePositionTolerance = 0;        // metres; 0 = half the voxel edge
+  double refineOrientationTolerance = 1e-3;  // radians
 };
-// Called now and then with (done, total) samples.
-using WorkspaceProgress = std::function<void(long long, long long)>;
+enum class WorkspacePhase : std::uint8_t { Sampling, Dextrous };
+// Called now and then with the phase and (done, total) samples or candidate voxels.
+using WorkspaceProgress = std::function<void(WorkspacePhase, long long, long long)>;
 
 struct WorkspaceVoxel {
   std::array<int, 3> index{};  // planar: (u, v, 0) in the plane basis
   Vec3 centre = Vec3::Zero();  // world
   int samples = 0;
   int cellsReached = 0;  // orientation cells reached by its samples
+  // Refinement: -1 = not a candidate; else the orientations IK reached before the first that
+  // it did not (orientationCells = all: dextrous).
+  int ikReached = -1;
   bool dextrous = false;
 };
 
@@ -73,6 +95,12 @@ struct WorkspaceResult {
   double dextrousMeasure = 0;  // the same for the dextrous voxels
   int dextrousVoxels = 0;
   double samplesPerVoxel = 0;  // mean over occupied voxels
+  // Refinement (refineDextrous): candidates tested, IK solves run, the tolerances used.
+  bool refined = false;
+  int candidates = 0;
+  long long ikSolves = 0;
+  double positionTolerance = 0, orientationTolerance = 0;
+  double samplingSeconds = 0, dextrousSeconds = 0;  // wall clock
   bool ok() const { return error.empty(); }
 };
 
