@@ -1,11 +1,13 @@
 // hanim workspace: the planar two-link arm's disk through the command line, the PointSet it
 // writes, and bad usage.
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "parser/read.h"
 #include "tests/support/paths.h"
@@ -55,6 +57,13 @@ TEST_CASE("hanim workspace: the equal-link arm's disk, its area and its one dext
   CHECK(area < disk + 2 * M_PI * 0.6 * 0.01);
   CHECK(j["max_distance"].get<double>() == doctest::Approx(0.6).epsilon(1e-6));
   CHECK(j["dextrous"]["voxels"] == 1);
+  // By IK per square: every square tested, half a square of position tolerance, timed.
+  CHECK(j["dextrous"]["method"] == "ik");
+  CHECK(j["dextrous"]["candidates"] == j["voxels"]);
+  CHECK(j["dextrous"]["position_tolerance"].get<double>() == doctest::Approx(0.005));
+  CHECK(j["dextrous"]["ik_solves"].get<long long>() >= j["voxels"].get<long long>());
+  CHECK(j["seconds"]["dextrous"].get<double>() > 0);
+  CHECK(j["seconds"]["sampling"].get<double>() > 0);
   CHECK(j["bounding_box"]["max"][0].get<double>() == doctest::Approx(0.6).epsilon(1e-6));
 
   // The output scene holds the humanoid and two PointSets (reachable, dextrous): the dextrous one
@@ -88,4 +97,21 @@ TEST_CASE("hanim workspace: bad chains are usage errors") {
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
   CHECK(nlohmann::json::parse(r.out)["chain"].size() == 3);
+  CHECK(
+      runHanim("workspace " + shellQuote(in) + " --chain l_shoulder..l_elbow --dextrous --seeds 0")
+          .exitCode == 2);
+}
+
+TEST_CASE("hanim workspace --sampled-dextrous: the samples' orientation cells, no IK") {
+  const std::string in = writeTemp("hanim_ws_arm3_" + std::to_string(::getpid()) + ".x3d", kArm);
+  auto r = runHanim("workspace " + shellQuote(in) +
+                    " --chain l_shoulder..l_elbow --tip l_wrist --samples 0 --grid 801 --voxel "
+                    "0.01 --sampled-dextrous --json");
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["dextrous"]["method"] == "sampling");
+  CHECK(j["dextrous"]["voxels"] == 1);
+  CHECK_FALSE(j["dextrous"].contains("ik_solves"));
+  std::filesystem::remove(in);
 }
