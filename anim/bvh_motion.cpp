@@ -1,6 +1,7 @@
 #include <cctype>
 
 #include "anim/bvh.h"
+#include "parser/ascii.h"
 
 namespace hanim::anim {
 
@@ -9,14 +10,7 @@ namespace {
 constexpr std::string_view kChannelNames[] = {"Xposition", "Yposition", "Zposition",
                                               "Xrotation", "Yrotation", "Zrotation"};
 
-bool equalsIgnoreCase(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) !=
-        std::tolower(static_cast<unsigned char>(b[i])))
-      return false;
-  return true;
-}
+using parser::equalsIgnoreAsciiCase;
 
 }  // namespace
 
@@ -24,7 +18,7 @@ std::string_view bvhChannelName(BvhChannel c) { return kChannelNames[static_cast
 
 std::optional<BvhChannel> bvhChannelFromName(std::string_view name) {
   for (int i = 0; i < 6; ++i)
-    if (equalsIgnoreCase(name, kChannelNames[i])) return static_cast<BvhChannel>(i);
+    if (equalsIgnoreAsciiCase(name, kChannelNames[i])) return static_cast<BvhChannel>(i);
   return std::nullopt;
 }
 

@@ -1,10 +1,10 @@
 // The user's BVH → H-Anim name table: reading it (JSON or text) and applying it before the
 // built-in table of bvh_names.cpp.
-#include <cctype>
 #include <nlohmann/json.hpp>
 #include <unordered_set>
 
 #include "anim/bvh_names.h"
+#include "parser/ascii.h"
 #include "parser/file_bytes.h"
 
 namespace hanim::anim {
@@ -12,14 +12,7 @@ namespace hanim::anim {
 namespace bvh_name_map_detail {
 
 bool sameName(std::string_view a, std::string_view b) {
-  a = stripBvhNamePrefix(a);
-  b = stripBvhNamePrefix(b);
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) !=
-        std::tolower(static_cast<unsigned char>(b[i])))
-      return false;
-  return true;
+  return parser::equalsIgnoreAsciiCase(stripBvhNamePrefix(a), stripBvhNamePrefix(b));
 }
 
 void addEntry(BvhNameMapResult& r, std::string bvh, std::string hanim, const std::string& file,
@@ -35,20 +28,6 @@ void addEntry(BvhNameMapResult& r, std::string bvh, std::string hanim, const std
   r.map.hanim.push_back(std::move(hanim));
 }
 
-// Line and column of a byte offset.
-parser::SourceLoc locOf(std::string_view text, std::size_t offset) {
-  parser::SourceLoc loc{1, 1};
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++loc.line;
-      loc.column = 1;
-    } else {
-      ++loc.column;
-    }
-  }
-  return loc;
-}
-
 void readJson(std::string_view text, const std::string& file, BvhNameMapResult& r) {
   nlohmann::json j;
   try {
@@ -58,7 +37,7 @@ void readJson(std::string_view text, const std::string& file, BvhNameMapResult& 
     std::string what = e.what();
     if (const std::size_t p = what.find(": syntax error"); p != std::string::npos)
       what = what.substr(p + 2);
-    r.diagnostics.error("bvh-map-syntax", file, locOf(text, at), what);
+    r.diagnostics.error("bvh-map-syntax", file, parser::sourceLocAt(text, at), what);
     return;
   }
   if (!j.is_object()) {
@@ -69,7 +48,7 @@ void readJson(std::string_view text, const std::string& file, BvhNameMapResult& 
   // nlohmann does not keep positions; find each key's text for the message location.
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::size_t at = text.find("\"" + it.key() + "\"");
-    const parser::SourceLoc loc = locOf(text, at == std::string_view::npos ? 0 : at);
+    const parser::SourceLoc loc = parser::sourceLocAt(text, at == std::string_view::npos ? 0 : at);
     if (it.value().is_null()) {
       addEntry(r, it.key(), "", file, loc);
     } else if (it.value().is_string()) {

@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "parser/ascii.h"
+
 namespace hanim::anim {
 
 namespace {
@@ -104,20 +106,9 @@ constexpr Marker kMarkers[] = {
     {BvhNaming::Biovision, "LeftHip"},
 };
 
-bool equalsIgnoreCase(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
-    if (x != y) return false;
-  }
-  return true;
-}
+using parser::equalsIgnoreAsciiCase;
 
-bool startsWithIgnoreCase(std::string_view s, std::string_view prefix) {
-  return s.size() >= prefix.size() && equalsIgnoreCase(s.substr(0, prefix.size()), prefix);
-}
+using parser::startsWithIgnoreAsciiCase;
 
 std::uint8_t familyBit(BvhNaming n) {
   switch (n) {
@@ -163,7 +154,7 @@ const Expanded* lookup(std::string_view bvhName, BvhNaming naming) {
   const std::string_view name = stripBvhNamePrefix(bvhName);
   const std::uint8_t bit = familyBit(naming);
   for (const Expanded& e : expandedTable())
-    if ((e.families & bit) && equalsIgnoreCase(e.bvh, name)) return &e;
+    if ((e.families & bit) && equalsIgnoreAsciiCase(e.bvh, name)) return &e;
   return nullptr;
 }
 
@@ -191,10 +182,11 @@ std::string_view stripBvhNamePrefix(std::string_view name) {
 BvhNaming guessBvhNaming(const std::vector<std::string>& jointNames) {
   std::array<int, 4> score{};
   for (const std::string& full : jointNames) {
-    if (startsWithIgnoreCase(full, "mixamorig")) score[static_cast<int>(BvhNaming::Mixamo)] += 10;
+    if (startsWithIgnoreAsciiCase(full, "mixamorig"))
+      score[static_cast<int>(BvhNaming::Mixamo)] += 10;
     const std::string_view name = stripBvhNamePrefix(full);
     for (const Marker& mk : kMarkers)
-      if (equalsIgnoreCase(name, mk.name)) ++score[static_cast<int>(mk.naming)];
+      if (equalsIgnoreAsciiCase(name, mk.name)) ++score[static_cast<int>(mk.naming)];
   }
   int best = static_cast<int>(BvhNaming::Generic);
   for (int i = 0; i < 3; ++i)

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "anim/bvh.h"
+#include "parser/ascii.h"
 #include "parser/file_bytes.h"
 
 namespace hanim::anim {
@@ -20,16 +21,7 @@ bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' ||
 bool isSpace(char c) { return isBlank(c) || c == '\n'; }
 bool isBrace(char c) { return c == '{' || c == '}'; }
 
-bool equalsIgnoreCase(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
-    if (x != y) return false;
-  }
-  return true;
-}
+using parser::equalsIgnoreAsciiCase;
 
 // `+` is allowed (from_chars refuses it); the whole token must be the number; finite only.
 bool parseDouble(std::string_view t, double& out) {
@@ -162,21 +154,21 @@ class Reader {
       error("bvh-missing-hierarchy", t.loc, "empty input: expected HIERARCHY");
       return false;
     }
-    if (!equalsIgnoreCase(t.text, "HIERARCHY")) {
+    if (!equalsIgnoreAsciiCase(t.text, "HIERARCHY")) {
       error("bvh-missing-hierarchy", t.loc, "expected HIERARCHY, found " + quoted(t.text));
-      if (!equalsIgnoreCase(t.text, "ROOT")) return false;
+      if (!equalsIgnoreAsciiCase(t.text, "ROOT")) return false;
     } else {
       t = lex_.next();
     }
     bool anyRoot = false;
     for (;; t = lex_.next()) {
-      if (equalsIgnoreCase(t.text, "ROOT")) {
+      if (equalsIgnoreAsciiCase(t.text, "ROOT")) {
         if (!readJointTree(t)) return false;
         anyRoot = true;
       } else if (!anyRoot) {
         error("bvh-missing-root", t.loc, "expected ROOT, found " + quoted(t.text));
         return false;
-      } else if (equalsIgnoreCase(t.text, "MOTION")) {
+      } else if (equalsIgnoreAsciiCase(t.text, "MOTION")) {
         return true;
       } else if (t.eof()) {
         error("bvh-missing-motion", t.loc, "the file ends without a MOTION section");
@@ -205,7 +197,7 @@ class Reader {
     while (!stack.empty()) {
       Token t = lex_.next();
       Open& top = stack.back();
-      if (equalsIgnoreCase(t.text, "OFFSET")) {
+      if (equalsIgnoreAsciiCase(t.text, "OFFSET")) {
         Eigen::Vector3d v;
         for (int i = 0; i < 3; ++i) {
           Token n = lex_.next();
@@ -216,12 +208,12 @@ class Reader {
         }
         (top.endSite >= 0 ? m_.endSiteOffsets[top.endSite] : m_.offsets[top.joint]) = v;
         top.hadOffset = true;
-      } else if (equalsIgnoreCase(t.text, "CHANNELS") && top.endSite < 0) {
+      } else if (equalsIgnoreAsciiCase(t.text, "CHANNELS") && top.endSite < 0) {
         if (!readChannels(t, top.joint)) return false;
-      } else if (equalsIgnoreCase(t.text, "JOINT") && top.endSite < 0) {
+      } else if (equalsIgnoreAsciiCase(t.text, "JOINT") && top.endSite < 0) {
         if (!openJoint(t, top.joint, stack)) return false;
-      } else if (equalsIgnoreCase(t.text, "End") && top.endSite < 0) {
-        if (equalsIgnoreCase(lex_.peek().text, "Site")) lex_.next();
+      } else if (equalsIgnoreAsciiCase(t.text, "End") && top.endSite < 0) {
+        if (equalsIgnoreAsciiCase(lex_.peek().text, "Site")) lex_.next();
         if (!expectBrace(t, "End Site")) return false;
         m_.endSiteParents.push_back(top.joint);
         m_.endSiteOffsets.push_back(Eigen::Vector3d::Zero());
@@ -233,7 +225,7 @@ class Reader {
                                     : "joint " + m_.names[top.joint]) +
                       " has no OFFSET; using 0 0 0");
         stack.pop_back();
-      } else if (t.eof() || equalsIgnoreCase(t.text, "MOTION")) {
+      } else if (t.eof() || equalsIgnoreAsciiCase(t.text, "MOTION")) {
         error("bvh-unbalanced-braces", t.loc,
               "missing '}' for " +
                   (top.endSite >= 0 ? "End Site" : "joint '" + m_.names[top.joint] + "'") +
@@ -290,7 +282,7 @@ class Reader {
 
   static bool isKeyword(std::string_view t) {
     for (const char* k : {"OFFSET", "CHANNELS", "JOINT", "End", "ROOT", "MOTION", "HIERARCHY"})
-      if (equalsIgnoreCase(t, k)) return true;
+      if (equalsIgnoreAsciiCase(t, k)) return true;
     return t.empty() || t == "{" || t == "}";
   }
 
@@ -353,7 +345,7 @@ class Reader {
     std::string_view s = t.text;
     const SourceLoc at = t.loc;
     if (label == "Frame Time") {
-      if (!equalsIgnoreCase(s, "Frame")) {
+      if (!equalsIgnoreAsciiCase(s, "Frame")) {
         error(missingCode, at, "expected 'Frame Time:', found " + quoted(s));
         return false;
       }
@@ -361,7 +353,7 @@ class Reader {
       s = t.text;
       label = "Time";
     }
-    if (s.size() < label.size() || !equalsIgnoreCase(s.substr(0, label.size()), label)) {
+    if (s.size() < label.size() || !equalsIgnoreAsciiCase(s.substr(0, label.size()), label)) {
       error(missingCode, at, "expected '" + std::string(label) + ":', found " + quoted(s));
       return false;
     }

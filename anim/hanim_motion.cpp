@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "hanim/name_mapping.h"
+#include "parser/ascii.h"
 #include "parser/node_table.h"
 
 namespace hanim::anim {
@@ -19,14 +20,7 @@ constexpr std::string_view kChannelNames[] = {"Xposition", "Yposition", "Zpositi
                                               "Xrotation", "Yrotation", "Zrotation",
                                               "Xscale",    "Yscale",    "Zscale"};
 
-bool equalsIgnoreCase(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) !=
-        std::tolower(static_cast<unsigned char>(b[i])))
-      return false;
-  return true;
-}
+using parser::equalsIgnoreAsciiCase;
 
 // Tokens separated by blanks and commas.
 std::vector<std::string_view> tokens(std::string_view s) {
@@ -75,7 +69,7 @@ parser::Field makeField(std::string name, FieldType type) {
 
 MotionChannel motionChannelFromName(std::string_view name) {
   for (int i = 0; i < 9; ++i)
-    if (equalsIgnoreCase(name, kChannelNames[i])) return static_cast<MotionChannel>(i);
+    if (equalsIgnoreAsciiCase(name, kChannelNames[i])) return static_cast<MotionChannel>(i);
   return MotionChannel::Unknown;
 }
 

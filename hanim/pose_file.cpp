@@ -9,19 +9,6 @@
 namespace hanim {
 namespace {
 
-parser::SourceLoc locAt(std::string_view text, std::size_t offset) {
-  parser::SourceLoc loc{1, 1};
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++loc.line;
-      loc.column = 1;
-    } else {
-      ++loc.column;
-    }
-  }
-  return loc;
-}
-
 // The location of the key "name" inside the object that follows "section" (nlohmann keeps no
 // positions, so the key is found again in the text).
 parser::SourceLoc keyLoc(std::string_view text, std::string_view section, std::string_view key) {
@@ -30,7 +17,7 @@ parser::SourceLoc keyLoc(std::string_view text, std::string_view section, std::s
   if (from == std::string_view::npos) from = 0;
   const std::string quoted = nlohmann::json(std::string(key)).dump();
   const std::size_t at = text.find(quoted, from);
-  return at == std::string_view::npos ? parser::SourceLoc{} : locAt(text, at);
+  return at == std::string_view::npos ? parser::SourceLoc{} : parser::sourceLocAt(text, at);
 }
 
 bool numbers(const nlohmann::json& v, std::size_t n, double* out) {
@@ -52,7 +39,7 @@ Result<PoseFile> parsePoseFile(std::string_view text, const std::string& name) {
     j = nlohmann::json::parse(text.begin(), text.end());
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is 1-based: the character where parsing stopped.
-    r.diagnostics.error("pose-json", name, locAt(text, e.byte > 0 ? e.byte - 1 : 0),
+    r.diagnostics.error("pose-json", name, parser::sourceLocAt(text, e.byte > 0 ? e.byte - 1 : 0),
                         std::string("invalid JSON: ") + e.what());
     return r;
   }

@@ -40,4 +40,17 @@ const Diagnostic* Diagnostics::find(const std::string& code) const {
   return nullptr;
 }
 
+SourceLoc sourceLocAt(std::string_view text, std::size_t offset) {
+  SourceLoc loc{1, 1};
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++loc.line;
+      loc.column = 1;
+    } else {
+      ++loc.column;
+    }
+  }
+  return loc;
+}
+
 }  // namespace hanim::parser

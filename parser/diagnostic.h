@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hanim::parser {
@@ -14,6 +15,10 @@ struct SourceLoc {
   std::uint32_t line = 0;
   std::uint32_t column = 0;
 };
+
+// The 1-based line and column of a byte offset in text (columns count bytes). For readers that
+// learn only an offset, e.g. from nlohmann::json's parse errors.
+SourceLoc sourceLocAt(std::string_view text, std::size_t offset);
 
 struct Diagnostic {
   Severity severity = Severity::Error;
