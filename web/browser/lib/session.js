@@ -107,12 +107,15 @@ async function posesAt(page, times) {
   return page.evaluate((t) => window.hanimPosesAt(X3D.getBrowser(document.querySelector("x3d-canvas")), t), times);
 }
 
-// Loads `x3dUrl` in X3DOM (an <inline> in an <x3d> element) and waits for it.
-async function openInX3dom(browser, base, x3dUrl) {
+// Loads `x3dUrl` in X3DOM (an <inline> in an <x3d> element) and waits for it; with
+// `{ hanim: true }` our HAnim component (web/x3dom/x3dom-hanim.js) is loaded after x3dom.js.
+async function openInX3dom(browser, base, x3dUrl, { hanim = false, viewpoint = null } = {}) {
   const page = await browser.newPage({ viewport: { width: 640, height: 480 } });
   const log = collectConsole(page);
   await offline(page, base);
-  await page.goto(`${base}/page/x3dom.html?url=${encodeURIComponent(x3dUrl)}`, { waitUntil: "domcontentloaded", timeout: 180000 });
+  const html = hanim ? "x3dom-hanim.html" : "x3dom.html";
+  const vp = viewpoint ? `&viewpoint=${viewpoint.join(",")}` : "";
+  await page.goto(`${base}/page/${html}?url=${encodeURIComponent(x3dUrl)}${vp}`, { waitUntil: "domcontentloaded", timeout: 180000 });
   const state = await page
     .waitForFunction(() => document.documentElement.dataset.hanim, null, { timeout: 180000 })
     .then((h) => h.jsonValue())
@@ -132,14 +135,22 @@ function pagesDir() {
 <style>x3d-canvas{width:640px;height:480px;display:block}</style></head>
 <body><x3d-canvas splashScreen="false"></x3d-canvas></body></html>\n`);
   // X3DOM logs through x3dom.debug; its messages reach the console once debug is active.
-  fs.writeFileSync(path.join(dir, "x3dom.html"),
-    `<!DOCTYPE html><html><head><meta charset="utf-8"><link rel="icon" href="data:,">
-<script src="/x3dom/x3dom.js"></script>
+  for (const [name, extra] of [["x3dom.html", ""], ["x3dom-hanim.html", `\n<script src="/x3dom-hanim/x3dom-hanim.js"></script>`]])
+    fs.writeFileSync(path.join(dir, name),
+      `<!DOCTYPE html><html><head><meta charset="utf-8"><link rel="icon" href="data:,">
+<script src="/x3dom/x3dom.js"></script>${extra}
 <link rel="stylesheet" href="/x3dom/x3dom.css"></head><body>
 <x3d width="640px" height="480px" showLog="true"><scene><inline id="model" nameSpaceName="m"></inline></scene></x3d>
 <script>
-const url = new URLSearchParams(location.search).get("url");
+const params = new URLSearchParams(location.search);
+const url = params.get("url");
 const inline = document.getElementById("model");
+// ?viewpoint=x,y,z: a camera of the page's own (an inline's viewpoints are not bound).
+if (params.get("viewpoint")) {
+  const vp = document.createElement("viewpoint");
+  vp.setAttribute("position", params.get("viewpoint").split(",").join(" "));
+  inline.parentNode.insertBefore(vp, inline);
+}
 inline.setAttribute("url", url);
 // X3DOM puts the loaded scene's elements under the <inline>: loaded when they are there.
 const timer = setInterval(() => {
@@ -157,6 +168,7 @@ async function withServer(extraMounts, fn) {
   const { server, base } = await startServer({
     "/x_ite/": path.join(root, "node_modules", "x_ite", "dist") + path.sep,
     "/x3dom/": path.join(root, "node_modules", "x3dom") + path.sep,
+    "/x3dom-hanim/": path.join(projectRoot, "web", "x3dom") + path.sep,
     "/page/": pages + path.sep,
     ...extraMounts,
   });
