@@ -10,11 +10,26 @@ const TOLERANCE = 1e-5; // m; X3DOM keeps keys and key values in float32, as X_I
 const MOMENTS = 3; // read-outs per animated file
 const APART_MS = 700; // between read-outs
 
+// What X3DOM says about a corpus file's own content rather than about HAnim: textures and
+// Inlines that were not copied with the file (or are web addresses, refused offline), and its
+// note that an IndexedFaceSet with creaseAngle 0 is drawn in the slower multi-index mode.
+// Chromium's hint about X3DOM reading a texture back through a 2D canvas belongs there too.
+const INPUT_NOTE = new RegExp(["Can't load Image", "Can't http request", "status: 404", "Couldn't load",
+  "Fallback to inefficient multi-index mode since creaseAngle=0", "getImageData are faster with the willReadFrequently"].join("|"));
+// Nodes of a corpus file that X3DOM's core build does not have and that are not HAnim (X3DOM
+// has no Script node at all; ProximitySensor is in x3dom-full only), and the ROUTEs from a
+// ProximitySensor that it then cannot connect.
+const NOT_HANIM = /^WARNING: Unrecognised X3D element <(Script|ProximitySensor)>/;
+const PROXIMITY_ROUTE = /^WARNING: not yet available route - can't find all DEFs for (position|orientation)_changed -> /;
+
 // Everything X3DOM and the browser said that is not an INFO line (X3DOM's log) or, for a
-// corpus file, about the input's own missing textures/Inlines.
+// corpus file, about the input's own content (INPUT_NOTE) or its non-HAnim nodes (NOT_HANIM).
 function complaints({ log, x3domLog }, corpus = false) {
   const all = [...log.errors, ...log.warnings, ...x3domLog.map((m) => m.text).filter((t) => !t.startsWith("INFO:"))];
-  return corpus ? all.filter((m) => !s.isMissingResource(m) && !/^WARNING: Couldn't load|^ERROR: Couldn't load|Inline: downloading .* failed/.test(m)) : all;
+  if (!corpus) return all;
+  const proximity = all.some((m) => /<ProximitySensor>/.test(m));
+  return all.filter((m) => !s.isMissingResource(m) && !INPUT_NOTE.test(m) && !NOT_HANIM.test(m) &&
+    !(proximity && PROXIMITY_ROUTE.test(m)));
 }
 
 // Loads `url` in X3DOM with the component and waits `settleMs` for the first frames.
