@@ -1,5 +1,6 @@
-// hanim export IN -o OUT.x3d [--html] [--force] [--json]: X3D 4.0 for the web viewers
-// (hanim/x3d4_export.h), and with --html a page beside it that plays it in X_ITE.
+// hanim export IN -o OUT.x3d [--html [--viewer x_ite|x3dom]] [--force] [--json]: X3D 4.0 for
+// the web viewers (hanim/x3d4_export.h), and with --html a page beside it that plays it in
+// X_ITE (web_page.h) or in X3DOM with our HAnim component (x3dom_page.h).
 #include <filesystem>
 #include <iostream>
 
@@ -7,6 +8,7 @@
 #include "cli/diagnostics_output.h"
 #include "cli/output_file.h"
 #include "cli/web_page.h"
+#include "cli/x3dom_page.h"
 #include "hanim/x3d4_export.h"
 #include "parser/read.h"
 #include "parser/write.h"
@@ -17,7 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Opts {
-  std::string in, xiteDir;
+  std::string in, xiteDir, x3domDir, viewer = "x_ite";
   OutputPath out;
   bool html = false, json = false;
 };
@@ -54,8 +56,12 @@ int run(const Opts& o) {
   OutputPath page{fs::path(o.out.path).replace_extension(".html").string(), o.out.force};
   if (!checkOutput(o.out, {o.in}, std::cerr)) return kExitErrors;
   if (o.html && !checkOutput(page, {o.in}, std::cerr)) return kExitErrors;
+  const bool x3dom = o.viewer == "x3dom";
   std::optional<fs::path> dist;
-  if (o.html && !(dist = findXiteDist(o.xiteDir, std::cerr))) return kExitUnreadable;
+  std::optional<X3domFiles> x3domFiles;
+  if (o.html && !x3dom && !(dist = findXiteDist(o.xiteDir, std::cerr))) return kExitUnreadable;
+  if (o.html && x3dom && !(x3domFiles = findX3domFiles(o.x3domDir, std::cerr)))
+    return kExitUnreadable;
 
   parser::ReadResult r = parser::readScene(o.in);
   parser::Diagnostics diags = r.diagnostics;
@@ -70,14 +76,20 @@ int run(const Opts& o) {
     parser::Diagnostics ignored;  // the same warnings were given by the write above
     std::string xml = parser::writeScene(r.scene, parser::Encoding::Xml, ignored);
     fs::path dir = fs::path(page.path).parent_path();
-    ok = copyXiteFiles(*dist, dir / kXiteFolder, std::cerr) &&
-         writeOutput(page.path, webPageHtml(xml, fs::path(o.in).filename().string()), std::cerr);
+    const std::string title = fs::path(o.in).filename().string();
+    if (x3dom)
+      ok = copyX3domFiles(*x3domFiles, dir / kX3domFolder, std::cerr) &&
+           writeOutput(page.path, x3domPageHtml(xml, title), std::cerr);
+    else
+      ok = copyXiteFiles(*dist, dir / kXiteFolder, std::cerr) &&
+           writeOutput(page.path, webPageHtml(xml, title), std::cerr);
   }
   if (o.json) {
     nlohmann::json j = reportJson(report);
     j["input"] = o.in;
     j["output"] = o.out.path;
     j["html"] = o.html ? nlohmann::json(page.path) : nlohmann::json(nullptr);
+    j["viewer"] = o.html ? nlohmann::json(o.viewer) : nlohmann::json(nullptr);
     j["ok"] = ok;
     j["diagnostics"] = diagnosticsJson(diags);
     (o.out.path == "-" ? std::cerr : std::cout) << j.dump(2) << "\n";
@@ -99,6 +111,13 @@ void addExportCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--html", opts->html,
                 "Also write OUT.html beside OUT, playing it in X_ITE (X_ITE's files are copied "
                 "into x_ite/ beside the page; works from file:// and from a web server)");
+  cmd->add_option("--viewer", opts->viewer,
+                  "The page's viewer: x_ite (default) or x3dom (X3DOM with hanim's HAnim "
+                  "component; its files are copied into x3dom/ beside the page)")
+      ->check(CLI::IsMember({"x_ite", "x3dom"}));
+  cmd->add_option("--x3dom", opts->x3domDir,
+                  "X3DOM's folder, the npm package x3dom (default: $HANIM_X3DOM_DIR, else the "
+                  "copy scripts/setup installed)");
   cmd->add_option("--x_ite", opts->xiteDir,
                   "X_ITE's dist folder (default: $HANIM_X_ITE_DIR, else the copy scripts/setup "
                   "installed)");

@@ -29,6 +29,12 @@ std::optional<std::filesystem::path> findXiteDist(const std::string& explicitDir
 // The folder name the page expects beside it.
 inline constexpr std::string_view kXiteFolder = "x_ite";
 
+// A JavaScript string literal for `s`; '<', '>' and '&' escaped so that nothing in it can end
+// or confuse the <script> element holding it. (Shared with x3dom_page.cpp.)
+std::string jsString(std::string_view s);
+// `s` with & < > " escaped for HTML text and attribute values.
+std::string htmlEscape(std::string_view s);
+
 // The page's HTML for `x3dXml` (an X3D XML document); `title` goes into <title>.
 std::string webPageHtml(std::string_view x3dXml, std::string_view title);
 

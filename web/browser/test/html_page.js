@@ -1,6 +1,6 @@
 "use strict";
-// The page of `hanim export --html` plays in headless Chromium both from file:// and from a web
-// server: it reports "loaded", prints nothing to the console, and its screenshot is not blank
+// The page of `hanim export --html` (X_ITE, and X3DOM with `--viewer x3dom`) plays in headless
+// Chromium both from file:// and from a web server: it reports "loaded", prints nothing to the console, and its screenshot is not blank
 // (pixels that differ from the background colour, counted in the PNG).
 // Usage: node web/browser/test/html_page.js HANIM_CLI   (exit 77 = skipped)
 const fs = require("fs");
@@ -41,8 +41,13 @@ async function main() {
       "--x_ite", path.join(s.root, "node_modules", "x_ite", "dist")]);
     s.hanim(cli, ["export", path.join(s.projectRoot, "models", "skinned_humanoid.x3d"), "-o", path.join(out, "skinned.x3d"), "--html",
       "--x_ite", path.join(s.root, "node_modules", "x_ite", "dist")]);
+    // The X3DOM page (--viewer x3dom): X3DOM with our HAnim component, files in x3dom/.
+    s.hanim(cli, ["export", path.join(__dirname, "data", "kick.x3d"), "-o", path.join(out, "kick-x3dom.x3d"), "--html",
+      "--viewer", "x3dom", "--x3dom", path.join(s.root, "node_modules", "x3dom")]);
+    s.hanim(cli, ["export", path.join(s.projectRoot, "models", "skinned_humanoid.x3d"), "-o", path.join(out, "skinned-x3dom.x3d"),
+      "--html", "--viewer", "x3dom", "--x3dom", path.join(s.root, "node_modules", "x3dom")]);
     await s.withServer({ "/out/": out + path.sep }, async (base) => {
-      for (const name of ["kick", "skinned"]) {
+      for (const name of ["kick", "skinned", "kick-x3dom", "skinned-x3dom"]) {
         for (const [how, url] of [["file", `file://${path.join(out, name + ".html")}`], ["http", `${base}/out/${name}.html`]]) {
           const shot = path.join(keep || out, `${name}-${how}.png`);
           const r = await check(browser, url, shot);
