@@ -1,9 +1,11 @@
-// hanim convert IN OUT: rewrite a scene in another encoding.
+// hanim convert IN OUT: rewrite a scene in another encoding. Lossless, except that an X3D
+// header gets the COMPONENT statements its nodes need and lacks (note "component-added").
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
 #include "cli/output_file.h"
+#include "hanim/x3d4_export_components.h"
 #include "parser/read.h"
 #include "parser/write.h"
 
@@ -26,6 +28,10 @@ int run(const Opts& o) {
     return r.scene.body.statements.empty() ? kExitUnreadable : kExitErrors;
   }
   parser::Diagnostics wd;
+  // The header keeps the input's profile and statements; what they lack for the nodes used is
+  // added (Castle's hanim_transforms.x3dv has HAnim nodes under profile Interchange), since
+  // browsers refuse nodes of undeclared components. VRML97 has no components.
+  if (*enc != parser::Encoding::Vrml97) declareMissingComponents(r.scene, wd);
   bool ok = parser::writeSceneFile(r.scene, o.out.path, *enc, wd);
   printDiagnostics(wd);
   return ok ? kExitOk : kExitErrors;

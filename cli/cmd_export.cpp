@@ -34,6 +34,7 @@ nlohmann::json reportJson(const X3d4ExportReport& r) {
           {"defsAdded", r.defsAdded},
           {"defsRenamed", r.defsRenamed},
           {"sitesMoved", r.sitesMoved},
+          {"segmentsAdded", r.segmentsAdded},
           {"motionsMoved", r.motionsMoved},
           {"defaultsRemoved", r.defaultsRemoved},
           {"unknownNodeTypes", r.unknownNodeTypes}};

@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "hanim/humanoid.h"
+#include "hanim/x3d4_export_components.h"
 #include "parser/node_table.h"
 #include "parser/value_text.h"
 
@@ -164,37 +165,98 @@ void collectParts(const NodePtr& n, std::unordered_set<const Node*>& seen, Human
   });
 }
 
-// HAnimSite children of an HAnimJoint move into the joint's only HAnimSegment (the schema allows
-// sites in segments, not in joints; a segment has no transform of its own, so nothing moves).
-void moveSitesIntoSegments(const NodePtr& n, std::unordered_set<const Node*>& seen,
-                           const Scene& scene, parser::Diagnostics& d, X3d4ExportReport& r) {
-  if (!n || !seen.insert(n.get()).second) return;
-  if (isNative(*n, "HAnimJoint")) {
-    if (Field* children = n->field("children")) {
-      std::vector<NodePtr>& kids = children->value.nodes;
-      std::vector<NodePtr> segments, sites;
-      for (const NodePtr& c : kids) {
-        if (c && isNative(*c, "HAnimSegment")) segments.push_back(c);
-        if (c && isNative(*c, "HAnimSite")) sites.push_back(c);
-      }
-      if (!sites.empty() && segments.size() == 1) {
-        Field& segKids = ensureNodeField(*segments[0], "children", FieldType::MFNode);
-        for (const NodePtr& s : sites) segKids.value.nodes.push_back(s);
-        std::erase_if(kids, [](const NodePtr& c) { return c && isNative(*c, "HAnimSite"); });
-        r.sitesMoved += static_cast<int>(sites.size());
-      } else if (!sites.empty()) {
-        for (const NodePtr& s : sites)
-          d.warning("site-under-joint", scene.sourcePath, s->loc,
-                    "HAnimSite directly under HAnimJoint (the X3D 4.0 schema wants it in an "
-                    "HAnimSegment; the joint has " +
-                        std::to_string(segments.size()) + " segments, so it stays)");
+std::string nameOf(const Node& n) {
+  const Field* f = n.field("name");
+  return f && !f->value.strings.empty() ? f->value.strings[0] : std::string();
+}
+
+// HAnimSite children of an HAnimJoint move into an HAnimSegment child of that joint: the first
+// one it has, else a new one named `<joint>_sites` (the X3D 4.0 schema allows only joints,
+// segments and displacers in a joint, and sites in segments). A segment has no transform of
+// its own, so no site moves in the world, and the `sites` list (filled afterwards) keeps them.
+class SiteMover {
+ public:
+  SiteMover(const Scene& scene, parser::Diagnostics& d, X3d4ExportReport& r)
+      : scene_(scene), diags_(d), report_(r) {
+    parser::forEachNode(scene.body, [&](const NodePtr& n) {
+      if (isNative(*n, "HAnimSegment")) segmentNames_.insert(nameOf(*n));
+    });
+  }
+
+  void visit(const NodePtr& n) {
+    if (!n || !seen_.insert(n.get()).second) return;
+    if (isNative(*n, "HAnimJoint")) moveSites(*n);
+    forEachNodeList(*n, [&](const std::string&, std::vector<NodePtr>& nodes) {
+      for (const NodePtr& c : nodes) visit(c);
+    });
+  }
+
+ private:
+  const Scene& scene_;
+  parser::Diagnostics& diags_;
+  X3d4ExportReport& report_;
+  std::unordered_set<const Node*> seen_;
+  std::unordered_set<std::string> segmentNames_;
+
+  void moveSites(Node& joint) {
+    Field* children = joint.field("children");
+    if (!children) return;
+    std::vector<NodePtr>& kids = children->value.nodes;
+    auto isSite = [](const NodePtr& c) { return c && isNative(*c, "HAnimSite"); };
+    auto firstSite = std::find_if(kids.begin(), kids.end(), isSite);
+    if (firstSite == kids.end()) return;
+    auto found = std::find_if(kids.begin(), kids.end(), [](const NodePtr& c) {
+      return c && isNative(*c, "HAnimSegment");
+    });
+    NodePtr segment = found == kids.end() ? nullptr : *found;
+    bool created = !segment;
+    if (created) segment = newSegment(joint, (*firstSite)->loc);
+    std::string jointName = nameOf(joint).empty() ? joint.def : nameOf(joint);
+    std::vector<NodePtr> sites;
+    std::vector<NodePtr> rest;
+    for (const NodePtr& c : kids) {
+      if (isSite(c)) {
+        if (created && sites.empty()) rest.push_back(segment);  // where the first site was
+        sites.push_back(c);
+      } else {
+        rest.push_back(c);
       }
     }
+    kids = std::move(rest);
+    Field& segKids = ensureNodeField(*segment, "children", FieldType::MFNode);
+    for (const NodePtr& site : sites) {
+      segKids.value.nodes.push_back(site);
+      std::string siteName = nameOf(*site).empty() ? site->def : nameOf(*site);
+      diags_.warning("site-under-joint", scene_.sourcePath, site->loc,
+                     "HAnimSite '" + siteName + "' directly under HAnimJoint '" + jointName +
+                         "' (the X3D 4.0 schema allows sites only in segments): moved into " +
+                         (created ? "the new" : "the joint's") + " HAnimSegment '" +
+                         nameOf(*segment) + "' (a segment has no transform: the site stays " +
+                         "where it is)");
+      ++report_.sitesMoved;
+    }
+    if (created) ++report_.segmentsAdded;
   }
-  forEachNodeList(*n, [&](const std::string&, std::vector<NodePtr>& nodes) {
-    for (const NodePtr& c : nodes) moveSitesIntoSegments(c, seen, scene, d, r);
-  });
-}
+
+  NodePtr newSegment(const Node& joint, parser::SourceLoc loc) {
+    std::string base = nameOf(joint).empty() ? joint.def : nameOf(joint);
+    base = asNcName((base.empty() ? std::string("joint") : base) + "_sites");
+    std::string name = base;
+    for (int i = 2; segmentNames_.count(name); ++i) name = base + "_" + std::to_string(i);
+    segmentNames_.insert(name);
+    auto seg = std::make_shared<Node>();
+    seg->type = "HAnimSegment";
+    seg->info = parser::findNodeType("HAnimSegment");
+    seg->loc = loc;
+    Field f;
+    f.name = "name";
+    f.value.type = FieldType::SFString;
+    f.value.strings = {name};
+    f.loc = loc;
+    seg->fields.push_back(std::move(f));
+    return seg;
+  }
+};
 
 std::string defaultDefFor(const Node& n, std::string_view kind) {
   const Field* name = n.field("name");
@@ -303,90 +365,6 @@ int removeDefaults(Node& n) {
     return sameValue(f.value, parser::valueFromText(fi->defaultValue, fi->type));
   });
   return static_cast<int>(before - n.fields.size());
-}
-
-// ---------------------------------------------------------------------------------------------
-// Profile and components
-
-using Levels = std::map<std::string, int, std::less<>>;
-
-// ISO/IEC 19775-1:2023 (X3D 4.0) profile tables (Annex B Interchange, Annex E Immersive); X_ITE
-// 15's SupportedProfiles agree.
-const Levels& interchangeProfile() {
-  static const Levels k = {{"Core", 1},          {"EnvironmentalEffects", 1},
-                           {"Geometry3D", 2},    {"Grouping", 1},
-                           {"Interpolation", 2}, {"Lighting", 1},
-                           {"Navigation", 1},    {"Networking", 1},
-                           {"Rendering", 3},     {"Shape", 1},
-                           {"Texturing", 2},     {"Time", 1}};
-  return k;
-}
-const Levels& immersiveProfile() {
-  static const Levels k = {{"Core", 2},
-                           {"EnvironmentalEffects", 2},
-                           {"EnvironmentalSensor", 2},
-                           {"EventUtilities", 1},
-                           {"Geometry2D", 1},
-                           {"Geometry3D", 4},
-                           {"Grouping", 2},
-                           {"Interpolation", 2},
-                           {"KeyDeviceSensor", 2},
-                           {"Lighting", 2},
-                           {"Navigation", 2},
-                           {"Networking", 3},
-                           {"PointingDeviceSensor", 1},
-                           {"Rendering", 3},
-                           {"Scripting", 1},
-                           {"Shape", 2},
-                           {"Sound", 1},
-                           {"Text", 2},
-                           {"Texturing", 3},
-                           {"Time", 1}};
-  return k;
-}
-
-std::vector<parser::Component> extraComponents(const Levels& used, const Levels& profile) {
-  std::vector<parser::Component> out;
-  for (const auto& [name, level] : used) {
-    auto it = profile.find(name);
-    if (it == profile.end() || it->second < level) {
-      parser::Component c;
-      c.name = name;
-      c.level = level;
-      out.push_back(c);
-    }
-  }
-  return out;
-}
-
-void usedComponents(const Body& body, Levels& used, std::set<std::string>& unknown,
-                    std::unordered_set<const Node*>& seen);
-
-void usedInNode(const NodePtr& n, Levels& used, std::set<std::string>& unknown,
-                std::unordered_set<const Node*>& seen) {
-  if (!n || !seen.insert(n.get()).second) return;
-  if (const NodeTypeInfo* info = builtIn(*n)) {
-    int& level = used[std::string(info->component)];
-    level = std::max(level, info->level);
-  } else if (n->unknownType) {
-    unknown.insert(n->type);
-  }
-  forEachNodeList(*n, [&](const std::string&, std::vector<NodePtr>& nodes) {
-    for (const NodePtr& c : nodes) usedInNode(c, used, unknown, seen);
-  });
-}
-
-void usedComponents(const Body& body, Levels& used, std::set<std::string>& unknown,
-                    std::unordered_set<const Node*>& seen) {
-  for (const Statement& s : body.statements) {
-    if (const NodePtr* n = std::get_if<NodePtr>(&s)) usedInNode(*n, used, unknown, seen);
-    if (const auto* p = std::get_if<std::shared_ptr<parser::ProtoDecl>>(&s)) {
-      if (!*p) continue;
-      usedComponents((*p)->body, used, unknown, seen);
-      for (parser::FieldDecl& f : (*p)->interface)
-        for (const NodePtr& c : f.value.nodes) usedInNode(c, used, unknown, seen);
-    }
-  }
 }
 
 // ROUTEs whose node is never named in the scene, or whose field the node type does not have
@@ -508,11 +486,10 @@ X3d4ExportReport prepareForX3d4(parser::Scene& scene, parser::Diagnostics& diagn
       std::erase_if(skeleton->value.nodes,
                     [&](const NodePtr& n) { return n && !once.insert(n.get()).second; });
     }
-    std::unordered_set<const Node*> seenSites;
+    SiteMover sites(scene, diagnostics, report);
     for (const char* field : {"skeleton", "viewpoints"})
       if (Field* f = h->field(field))
-        for (const NodePtr& c : f->value.nodes)
-          moveSitesIntoSegments(c, seenSites, scene, diagnostics, report);
+        for (const NodePtr& c : f->value.nodes) sites.visit(c);
     HumanoidParts parts;
     std::unordered_set<const Node*> seen;
     for (const char* field : {"skeleton", "viewpoints"})
@@ -532,17 +509,22 @@ X3d4ExportReport prepareForX3d4(parser::Scene& scene, parser::Diagnostics& diagn
   parser::forEachNode(scene.body,
                       [&](const NodePtr& n) { report.defaultsRemoved += removeDefaults(*n); });
 
-  Levels used;
   std::set<std::string> unknown;
-  std::unordered_set<const Node*> seen;
-  usedComponents(scene.body, used, unknown, seen);
+  std::vector<ComponentUse> used = componentsUsed(scene, &unknown);
   for (const std::string& t : unknown) {
     diagnostics.warning("unknown-node-type", scene.sourcePath, {},
                         "'" + t + "' is not an X3D 4.0 node: X_ITE and X3DOM will reject it");
     report.unknownNodeTypes.push_back(t);
   }
-  std::vector<parser::Component> interchange = extraComponents(used, interchangeProfile());
-  std::vector<parser::Component> immersive = extraComponents(used, immersiveProfile());
+  // The smaller of the two web profiles with the fewest extra statements (Interchange on a tie).
+  auto extra = [&](const char* profile) {
+    std::vector<parser::Component> out;
+    for (const ComponentUse& u : componentsLacking(used, *findX3dProfile(profile), {}))
+      out.push_back({u.name, u.level, {}});
+    return out;
+  };
+  std::vector<parser::Component> interchange = extra("Interchange");
+  std::vector<parser::Component> immersive = extra("Immersive");
   bool useImmersive = immersive.size() < interchange.size();
   scene.profile = useImmersive ? "Immersive" : "Interchange";
   scene.components = useImmersive ? immersive : interchange;

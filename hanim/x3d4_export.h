@@ -16,8 +16,11 @@
 //      appended in document order; NULLs and nodes of the wrong kind are dropped. Listed nodes
 //      without a DEF get `hanim_<name>` (unique). X_ITE drives skin and HAnimMotion only from
 //      `joints`.
-//   3. HAnimSite directly under an HAnimJoint (not allowed by the 4.0 schema) moves into that
-//      joint's HAnimSegment when it has exactly one (same transform: a segment has none).
+//   3. HAnimSite directly under an HAnimJoint (the 4.0 schema allows only HAnimJoint,
+//      HAnimSegment and HAnimDisplacer there) moves into an HAnimSegment child of that joint:
+//      the first it has, else a new one named `<joint name>_sites` (unique) put where the first
+//      site was. Nothing moves in the world: a segment has no transform. Warning
+//      "site-under-joint" per site.
 //   4. HAnimMotion nodes outside a humanoid move into the `motions` of the only humanoid, and
 //      every motion in `motions` is written with containerField='motions'.
 //   5. Humanoid fields in a fixed order: plain fields, skeleton, viewpoints, skinBinding*,
@@ -25,9 +28,10 @@
 //      segments, sites, motions.
 //   6. HAnimHumanoid `version` (only "2.0" is valid in X3D 4) and every field equal to its X3D
 //      4.0 default are removed (node_table.h), in every built-in node outside PROTO bodies.
-//   7. Header: version 4.0, the smallest of the Interchange / Immersive / Full profiles that
-//      needs the fewest extra `component` statements, plus one for every component (HAnim at
-//      the level its nodes need: 2 with HAnimMotion) the profile lacks or has at a lower level.
+//   7. Header: version 4.0, the smaller of the Interchange / Immersive profiles that needs the
+//      fewest extra `component` statements, plus one for every component (HAnim at the level
+//      its nodes need: 2 with HAnimMotion) the profile lacks or has at a lower level
+//      (x3d4_export_components.h).
 // Numbers need nothing: the writers always use formatNumber (round-trip precision).
 //
 // PROTO-based (H-Anim 1.1) humanoids are not converted here: they give the error
@@ -52,6 +56,7 @@ struct X3d4ExportReport {
   int defsAdded = 0;    // DEF names given to listed nodes
   int defsRenamed = 0;  // invalid or duplicate DEF names changed
   int sitesMoved = 0;
+  int segmentsAdded = 0;  // HAnimSegments made to hold sites of a joint without one
   int motionsMoved = 0;
   int defaultsRemoved = 0;  // fields dropped because they hold their default value
   std::vector<std::string> unknownNodeTypes;  // node types X3D 4.0 does not define (kept)

@@ -2,8 +2,11 @@
 // Every corpus humanoid (../shared/models/external), through `hanim convert IN OUT.x3d` and
 // through `hanim export IN -o OUT.x3d` (X3D 4.0), loads in X_ITE (Node, x_ite-node): export
 // outputs with no error and no warning; convert outputs (lossless, so they keep the input's own
-// faults, e.g. Castle's hanim_transforms.x3dv declares no HAnim component) must load, and what
-// X_ITE says about them is listed. Files export refuses
+// faults, e.g. the ROUTE into HAnimSegment.set_translation of Castle's hanim_transforms.x3dv)
+// with no error and no warning about undeclared components (convert adds the COMPONENT
+// statements a header lacks; X_ITE reports "Unknown node type" when it has not loaded the
+// component yet and "does not match component/profile statements" when an earlier file did),
+// and what else X_ITE says about them is listed. Files export refuses
 // (PROTO humanoids: `hanim upgrade` first; files our reader rejects) are listed.
 // Usage: node web/xite/corpus_exports.js HANIM_CLI   (exit 77 = skipped)
 const fs = require("fs");
@@ -48,12 +51,14 @@ const results = new Map(r.stdout.split("\n").filter(Boolean).map((l) => JSON.par
 let failures = 0;
 for (const j of jobs) {
   const x = results.get(j.output);
-  const problems = !x ? ["no result"] : j.kind === "export" ? [...x.errors, ...x.warnings] : x.errors;
-  const bad = !x || !x.ok || (j.kind === "export" && problems.length > 0);
+  const problems = !x ? ["no result"] : [...x.errors, ...x.warnings];
+  const fatal = !x ? [] : j.kind === "export" ? problems
+    : [...x.errors, ...x.warnings.filter((w) => /component\/profile statements/.test(w))];
+  const bad = !x || !x.ok || fatal.length > 0;
   if (bad) failures++;
   const h = x?.humanoids?.map((h) => `${h.jointsFieldCount}/${h.skeletonJointCount}`).join(",") ?? "";
   console.log(`${bad ? "FAIL" : problems.length ? "note" : "ok  "} ${j.kind} ${path.relative(corpus, j.input)}: errors=${x?.errors.length} warnings=${x?.warnings.length} joints listed/in skeleton=${h}`);
-  for (const p of problems.slice(0, 3)) console.log(`     ${p.slice(0, 240)}`);
+  for (const p of (fatal.length ? fatal : problems).slice(0, 3)) console.log(`     ${p.slice(0, 240)}`);
 }
 for (const line of refused) console.log(`not written: ${line}`);
 fs.rmSync(out, { recursive: true, force: true });
