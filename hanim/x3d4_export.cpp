@@ -205,9 +205,8 @@ class SiteMover {
     auto isSite = [](const NodePtr& c) { return c && isNative(*c, "HAnimSite"); };
     auto firstSite = std::find_if(kids.begin(), kids.end(), isSite);
     if (firstSite == kids.end()) return;
-    auto found = std::find_if(kids.begin(), kids.end(), [](const NodePtr& c) {
-      return c && isNative(*c, "HAnimSegment");
-    });
+    auto found = std::find_if(kids.begin(), kids.end(),
+                              [](const NodePtr& c) { return c && isNative(*c, "HAnimSegment"); });
     NodePtr segment = found == kids.end() ? nullptr : *found;
     bool created = !segment;
     if (created) segment = newSegment(joint, (*firstSite)->loc);

@@ -10,12 +10,12 @@
 //      (a ROUTE names the latest DEF before it, as the readers resolve it).
 //      ROUTEs naming no node of the scene, or a field the node's type lacks, are dropped.
 //   2. Per native HAnimHumanoid (a skeleton root listed twice is kept once; a lone Metadata node
-//      in the 4.1-only `children` becomes its `metadata`): the `joints`, `segments` and `sites` lists hold a USE of every
-//      HAnimJoint / HAnimSegment / HAnimSite of the skeleton (and `viewpoints`). Entries already
-//      there keep their order (jointBinding* and skin weights refer to it); missing ones are
-//      appended in document order; NULLs and nodes of the wrong kind are dropped. Listed nodes
-//      without a DEF get `hanim_<name>` (unique). X_ITE drives skin and HAnimMotion only from
-//      `joints`.
+//      in the 4.1-only `children` becomes its `metadata`): the `joints`, `segments` and `sites`
+//      lists hold a USE of every HAnimJoint / HAnimSegment / HAnimSite of the skeleton (and
+//      `viewpoints`). Entries already there keep their order (jointBinding* and skin weights refer
+//      to it); missing ones are appended in document order; NULLs and nodes of the wrong kind are
+//      dropped. Listed nodes without a DEF get `hanim_<name>` (unique). X_ITE drives skin and
+//      HAnimMotion only from `joints`.
 //   3. HAnimSite directly under an HAnimJoint (the 4.0 schema allows only HAnimJoint,
 //      HAnimSegment and HAnimDisplacer there) moves into an HAnimSegment child of that joint:
 //      the first it has, else a new one named `<joint name>_sites` (unique) put where the first

@@ -223,12 +223,11 @@ std::vector<parser::Component> declareMissingComponents(parser::Scene& scene,
   const X3dProfile* profile = findX3dProfile(profileName);
   std::vector<parser::Component> changed;
   if (!profile) return changed;
-  for (const ComponentUse& u : componentsLacking(componentsUsed(scene), *profile,
-                                                 scene.components)) {
-    auto existing = std::find_if(scene.components.begin(), scene.components.end(),
-                                 [&](const parser::Component& c) {
-                                   return canonicalName(c.name) == u.name;
-                                 });
+  for (const ComponentUse& u :
+       componentsLacking(componentsUsed(scene), *profile, scene.components)) {
+    auto existing =
+        std::find_if(scene.components.begin(), scene.components.end(),
+                     [&](const parser::Component& c) { return canonicalName(c.name) == u.name; });
     std::string why = u.nodeType + " needs " + u.name + " level " + std::to_string(u.level);
     if (existing != scene.components.end()) {
       diagnostics.add(parser::Severity::Note, "component-raised", scene.sourcePath, u.loc,
@@ -243,9 +242,8 @@ std::vector<parser::Component> declareMissingComponents(parser::Scene& scene,
     c.name = componentNameForVersion(u.name, scene);
     c.level = u.level;
     diagnostics.add(parser::Severity::Note, "component-added", scene.sourcePath, u.loc,
-                    why + ", which profile " + profileName +
-                        " does not provide: COMPONENT " + c.name + ":" +
-                        std::to_string(c.level) + " added to the header");
+                    why + ", which profile " + profileName + " does not provide: COMPONENT " +
+                        c.name + ":" + std::to_string(c.level) + " added to the header");
     scene.components.push_back(c);
     changed.push_back(c);
   }

@@ -123,3 +123,36 @@ TEST_CASE("hanim convert writes the encoding of the output name, and refuses to 
   CHECK(runHanim("convert - " + shellQuote(badOut), &bad).exitCode == 1);
   CHECK_FALSE(fs::exists(badOut));
 }
+
+TEST_CASE("hanim convert adds the component statements the header lacks, with a located note") {
+  TempDir t;
+  // A VRML97 course skeleton has PROTO joints only: nothing to add.
+  auto plain = runHanim("convert " + shellQuote(model("course_skeleton.wrl")) + " " +
+                        shellQuote((t.path / "c.x3d").string()));
+  REQUIRE(plain.exitCode == 0);
+  CHECK(plain.err.find("component-added") == std::string::npos);
+  CHECK(plain.err.find("COMPONENT") == std::string::npos);
+
+  fs::path castle = hanim::test::external("castle-engine-demo-models/hanim_transforms.x3dv");
+  if (!fs::exists(castle)) {
+    MESSAGE("skipped: ../shared/models/external missing");
+    return;
+  }
+  // Castle's file has HAnim nodes and an Inline under profile Interchange, no COMPONENT.
+  std::string out = (t.path / "castle.x3d").string();
+  auto r = runHanim("convert " + shellQuote(castle.string()) + " " + shellQuote(out));
+  REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+  // HAnimHumanoid is on line 9, the Inline on line 68 of the input.
+  CHECK(r.err.find("hanim_transforms.x3dv:9:1: note: HAnimHumanoid needs HAnim level 1") !=
+        std::string::npos);
+  CHECK(r.err.find("COMPONENT H-Anim:1 added") != std::string::npos);
+  CHECK(r.err.find("hanim_transforms.x3dv:68:1: note: Inline needs Networking level 2") !=
+        std::string::npos);
+  auto info = runHanim("info --json " + shellQuote(out));
+  REQUIRE_MESSAGE(info.exitCode == 0, info.err);
+  auto j = nlohmann::json::parse(info.out);
+  CHECK(j["profile"] == "Interchange");
+  CHECK(j["version"] == "3.2");
+  CHECK(j["components"].dump().find("H-Anim") != std::string::npos);
+  CHECK(j["components"].dump().find("Networking") != std::string::npos);
+}

@@ -84,6 +84,65 @@ TEST_CASE("prepareForX3d4 fills joints, segments and sites with every skeleton n
         std::string::npos);
 }
 
+TEST_CASE("prepareForX3d4 puts the sites of a joint without a segment into a new segment") {
+  // JoeHAnimKick1a's shape: sites directly under the root joint, which has no segment, and a
+  // segment named like the one we would make.
+  parser::Scene s = read(
+      "<HAnimHumanoid DEF='H'>\n"
+      "<HAnimJoint DEF='R' name='HumanoidRoot' containerField='skeleton'>\n"
+      "  <HAnimSite DEF='F' name='RootFront' translation='0 1 0'/>\n"
+      "  <HAnimJoint DEF='K' name='sacroiliac'><HAnimSegment name='HumanoidRoot_sites'/>"
+      "</HAnimJoint>\n"
+      "  <HAnimSite DEF='B' name='RootBack'/>\n"
+      "</HAnimJoint>\n"
+      "</HAnimHumanoid>");
+  parser::Diagnostics d;
+  X3d4ExportReport r = prepareForX3d4(s, d);
+  CHECK(r.sitesMoved == 2);
+  CHECK(r.segmentsAdded == 1);
+  NodePtr root = named(s, "R");
+  REQUIRE(root);
+  // The new segment stands where the first site stood, the sites in it in their order.
+  const std::vector<NodePtr>& kids = root->field("children")->value.nodes;
+  REQUIRE(kids.size() == 2);
+  CHECK(kids[0]->type == "HAnimSegment");
+  REQUIRE(kids[0]->field("name"));
+  CHECK(kids[0]->field("name")->value.strings[0] == "HumanoidRoot_sites_2");  // the name is taken
+  CHECK(kids[1]->def == "K");
+  CHECK(defsOf(*kids[0], "children") == std::vector<std::string>{"F", "B"});
+  CHECK(defsOf(*named(s, "H"), "sites") == std::vector<std::string>{"F", "B"});
+  CHECK(kids[0]->def == "hanim_HumanoidRoot_sites_2");  // listed in segments, so named
+  // One located warning per site.
+  int warnings = 0;
+  for (const parser::Diagnostic& w : d.all()) {
+    if (w.code != "site-under-joint") continue;
+    ++warnings;
+    CHECK(w.loc.line == (warnings == 1 ? 4u : 6u));
+    CHECK(w.message.find("HumanoidRoot_sites_2") != std::string::npos);
+  }
+  CHECK(warnings == 2);
+  // Written, no HAnimSite is a child of an HAnimJoint any more.
+  std::string text = xml(s);
+  CHECK(text.find("<HAnimSegment DEF='hanim_HumanoidRoot_sites_2' name='HumanoidRoot_sites_2'>") !=
+        std::string::npos);
+}
+
+TEST_CASE("prepareForX3d4 puts a joint's sites into the first of its segments") {
+  parser::Scene s = read(
+      "<HAnimHumanoid DEF='H'><HAnimJoint name='humanoid_root' containerField='skeleton'>"
+      "<HAnimSite DEF='T'/><HAnimSegment DEF='S1' name='a'/><HAnimSegment DEF='S2' name='b'/>"
+      "</HAnimJoint></HAnimHumanoid>");
+  parser::Diagnostics d;
+  X3d4ExportReport r = prepareForX3d4(s, d);
+  CHECK(r.sitesMoved == 1);
+  CHECK(r.segmentsAdded == 0);
+  CHECK(defsOf(*named(s, "S1"), "children") == std::vector<std::string>{"T"});
+  CHECK(defsOf(*named(s, "S2"), "children").empty());
+  REQUIRE(d.find("site-under-joint"));
+  CHECK(d.find("site-under-joint")->message.find("the joint's HAnimSegment 'a'") !=
+        std::string::npos);
+}
+
 TEST_CASE("prepareForX3d4 keeps the order of a joints list and appends the missing joints") {
   parser::Scene s = read(
       "<HAnimHumanoid DEF='H'>"
