@@ -191,6 +191,8 @@ std::string addMotionToHumanoid(parser::Scene& scene, const Humanoid& h, const H
     motions = &hn->fields.back();
   }
   motions->value.nodes.push_back(node);
+  // (Adding motionsEnabled below may reallocate hn->fields: keep the count, not the pointer.)
+  const std::size_t motionCount = motions->value.nodes.size();
   parser::Field* enabled = hn->field("motionsEnabled");
   if (!enabled) {
     parser::Field f;
@@ -199,7 +201,7 @@ std::string addMotionToHumanoid(parser::Scene& scene, const Humanoid& h, const H
     hn->fields.push_back(std::move(f));
     enabled = &hn->fields.back();
   }
-  enabled->value.numbers.resize(motions->value.nodes.size() - 1, 1.0);
+  enabled->value.numbers.resize(motionCount - 1, 1.0);
   enabled->value.numbers.push_back(1.0);
 
   // X_ITE matches motion joints among the humanoid's `joints` field only.

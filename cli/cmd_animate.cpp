@@ -1,6 +1,7 @@
 // hanim animate HUMANOID KEYS -o OUT [--motion] [--fps N] [--to x3d|x3dv|wrl] [--json]: the
 // humanoid with the key file's clip (docs/key-files.md) written as TimeSensor + interpolators +
-// ROUTEs, or with --motion as an HAnimMotion in the humanoid (X3D 4 only).
+// ROUTEs, or with --motion as an HAnimMotion in the humanoid (X3D 4 only). X3D 4 outputs get
+// the web-export rewrites of `hanim export` (cli/x3d4_output.h).
 #include <iostream>
 
 #include "anim/clip_write.h"
@@ -8,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
 #include "cli/output_file.h"
+#include "cli/x3d4_output.h"
 #include "parser/read.h"
 #include "parser/write.h"
 
@@ -97,6 +99,7 @@ int run(const Opts& o) {
     what = "TimeSensor " + w.timeSensorDef + ", " + std::to_string(w.tracksWritten) +
            " interpolators, " + std::to_string(w.routes) + " ROUTEs";
   }
+  summary["x3d4_export"] = prepareX3d4Output(r.scene, *enc, diags);
   if (!parser::writeSceneFile(r.scene, o.out.path, *enc, diags))
     return finish(kExitErrors, summary);
   if (!o.json && o.out.path != "-")

@@ -1,6 +1,7 @@
 // hanim edit IN [--clip NAME] --constrain SPEC… [--walk] -o OUT [--json]: motion editing of one
 // of the file's clips (ik/motion_edit.h); the edited clip is written into the scene as a
 // TimeSensor + interpolators (anim/clip_write.h) and the original clip's TimeSensor disabled.
+// X3D 4 outputs get the web-export rewrites of `hanim export` (cli/x3d4_output.h).
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -16,6 +17,7 @@
 #include "cli/number_list.h"
 #include "cli/output_file.h"
 #include "cli/progress_bar.h"
+#include "cli/x3d4_output.h"
 #include "hanim/humanoid.h"
 #include "ik/motion_edit.h"
 #include "ik/walk_support.h"
@@ -253,6 +255,7 @@ int run(const Opts& o) {
   });
   parser::Diagnostics wd;
   anim::addClipAsInterpolators(r.scene, h, res.clip, wd);
+  const bool x3d4 = prepareX3d4Output(r.scene, *enc, wd);
   if (!parser::writeSceneFile(r.scene, o.out.path, *enc, wd)) {
     printDiagnostics(wd);
     return kExitErrors;
@@ -267,6 +270,7 @@ int run(const Opts& o) {
                         {"iterations", res.iterations},
                         {"speed_limited", res.speedLimited},
                         {"max_joint_step", res.maxJointStep},
+                        {"x3d4_export", x3d4},
                         {"constraints", nlohmann::json::array()}};
     for (const ik::ConstraintReport& k : res.constraints)
       j["constraints"].push_back({{"name", k.name},

@@ -3,6 +3,7 @@
 // Motion capture to H-Anim: without --onto, an H-Anim skeleton made from the BVH hierarchy
 // with the frames as its HAnimMotion (anim/bvh_skeleton.h); with --onto, the motion retargeted
 // onto that humanoid (anim/bvh_retarget.h) and added to its file. docs/bvh.md tells more.
+// X3D 4 outputs get the web-export rewrites of `hanim export` (cli/x3d4_output.h).
 #include <unistd.h>
 
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "cli/diagnostics_output.h"
 #include "cli/output_file.h"
 #include "cli/progress_bar.h"
+#include "cli/x3d4_output.h"
 #include "parser/read.h"
 #include "parser/write.h"
 
@@ -218,6 +220,7 @@ int run(const Opts& o) {
     return kExitErrors;
   }
   parser::Diagnostics wd;
+  report["x3d4_export"] = prepareX3d4Output(scene, *enc, wd);
   const bool written = parser::writeSceneFile(scene, o.out.path, *enc, wd);
   diags.append(wd);
   report["written"] = written;

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -141,6 +142,63 @@ TEST_CASE("hanim export keeps corpus files valid: a file that validates exports 
   for (const fs::path& f : outs) CHECK_MESSAGE(ok[f.string()], f.string());
   // reference/README.md lists 16 corpus files that validate.
   CHECK(outs.size() >= 10);
+}
+
+TEST_CASE("hanim export moves sites out of segmentless joints: valid 4.0, sites in place") {
+  if (!haveXmllint() || !hanim::test::haveShared()) {
+    MESSAGE("skipped: xmllint, the schema or ../shared/models/external missing");
+    return;
+  }
+  TempDir tmp;
+  // Both have HAnimSite RootFront directly under the root joint, which has no segment.
+  std::vector<fs::path> outs;
+  for (std::string rel :
+       {"hanimutilitykit/JoeHAnimKick1a.x3d", "hanimutilitykit/JoeDemo5JoeSkin5.x3d"}) {
+    fs::path in = hanim::test::external(rel);
+    fs::path out = tmp.path / in.filename();
+    auto r = runHanim("export " + shellQuote(in.string()) + " -o " + shellQuote(out.string()) +
+                      " --json");
+    INFO(rel << "\n" << r.err);
+    REQUIRE(r.exitCode == 0);
+    nlohmann::json j = nlohmann::json::parse(r.out);
+    CHECK(j["sitesMoved"] == 1);
+    CHECK(j["segmentsAdded"] == 1);
+    bool warned = false;
+    for (const nlohmann::json& d : j["diagnostics"])
+      if (d["code"] == "site-under-joint") {
+        warned = true;
+        CHECK(d["line"] == 48);  // the <HAnimSite> of the input
+        CHECK(d["severity"] == "warning");
+      }
+    CHECK(warned);
+    CHECK(slurp(out).find("_sites'") != std::string::npos);
+
+    // Our forward kinematics puts every site where it was before the move.
+    auto sites = [](const fs::path& f) {
+      auto fk = runHanim("fk --json " + shellQuote(f.string()));
+      REQUIRE(fk.exitCode == 0);
+      std::map<std::string, std::vector<double>> out;
+      const nlohmann::json j = nlohmann::json::parse(fk.out);
+      for (const nlohmann::json& h : j["humanoids"])
+        for (const nlohmann::json& site : h["sites"])
+          out[site["name"]] = site["position"].get<std::vector<double>>();
+      return out;
+    };
+    auto before = sites(in), after = sites(out);
+    REQUIRE(before.size() == 1);
+    REQUIRE(after.size() == before.size());
+    for (const auto& [name, p] : before) {
+      REQUIRE(after.count(name));
+      for (int k = 0; k < 3; ++k) CHECK(after[name][k] == doctest::Approx(p[k]).epsilon(1e-12));
+    }
+    // In JoeHAnimKick1a the root joint is turned and moved, so the site is off the origin
+    // (JoeDemo5's stays at it).
+    if (rel.find("Kick") != std::string::npos) CHECK(std::abs(before.begin()->second[2]) > 0.1);
+    outs.push_back(out);
+  }
+  auto [ok, log] = validate(outs, "x3d-4.0.xsd");
+  INFO(log.substr(0, 4000));
+  for (const fs::path& f : outs) CHECK_MESSAGE(ok[f.string()], f.string());
 }
 
 TEST_CASE("hanim export --html writes the page and X_ITE's files beside it") {
