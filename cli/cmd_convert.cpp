@@ -41,6 +41,9 @@ void addConvertCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand(
       "convert", "Rewrite a scene as X3D XML, X3D classic or VRML97 (by OUT's extension)");
+  cmd->footer(
+      "Lossless, except that an X3D header gets the COMPONENT statements its nodes need and\n"
+      "neither its profile nor a statement provides (a note names each one added).");
   cmd->add_option("IN", opts->in, "Input file (- for stdin)")->required();
   cmd->add_option("OUT", opts->out.path, "Output file (.x3d .x3dv .wrl; - for stdout with --to)")
       ->required();
