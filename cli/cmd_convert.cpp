@@ -1,9 +1,11 @@
-// hanim convert IN OUT: rewrite a scene in another encoding.
+// hanim convert IN OUT: rewrite a scene in another encoding. Lossless, except that an X3D
+// header gets the COMPONENT statements its nodes need and lacks (note "component-added").
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
 #include "cli/output_file.h"
+#include "hanim/x3d4_export_components.h"
 #include "parser/read.h"
 #include "parser/write.h"
 
@@ -26,6 +28,10 @@ int run(const Opts& o) {
     return r.scene.body.statements.empty() ? kExitUnreadable : kExitErrors;
   }
   parser::Diagnostics wd;
+  // The header keeps the input's profile and statements; what they lack for the nodes used is
+  // added (Castle's hanim_transforms.x3dv has HAnim nodes under profile Interchange), since
+  // browsers refuse nodes of undeclared components. VRML97 has no components.
+  if (*enc != parser::Encoding::Vrml97) declareMissingComponents(r.scene, wd);
   bool ok = parser::writeSceneFile(r.scene, o.out.path, *enc, wd);
   printDiagnostics(wd);
   return ok ? kExitOk : kExitErrors;
@@ -35,6 +41,9 @@ void addConvertCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand(
       "convert", "Rewrite a scene as X3D XML, X3D classic or VRML97 (by OUT's extension)");
+  cmd->footer(
+      "Lossless, except that an X3D header gets the COMPONENT statements its nodes need and\n"
+      "neither its profile nor a statement provides (a note names each one added).");
   cmd->add_option("IN", opts->in, "Input file (- for stdin)")->required();
   cmd->add_option("OUT", opts->out.path, "Output file (.x3d .x3dv .wrl; - for stdout with --to)")
       ->required();
