@@ -31,8 +31,9 @@
 //   previous orientation's solution, then random in-limit poses). It passes an orientation
 //   when the tip ends within `refinePositionTolerance` (default half the voxel edge: a point
 //   of the voxel, roughly) of the centre and within `refineOrientationTolerance` of the
-//   orientation; it is dextrous when it passes them all. A voxel stops at its first failure;
-//   the orientation that failed last is tried first in the next voxel (neighbours usually
+//   orientation (its task weighted 100, so that a centre just out of reach does not tilt the
+//   hand off the orientation); it is dextrous when it passes them all. A voxel stops at its first
+//   failure; the orientation that failed last is tried first in the next voxel (neighbours usually
 //   fail alike), voxels nearest the base first.
 #pragma once
 
