@@ -31,8 +31,13 @@ const char* kArm = R"(<X3D profile="Immersive" version="4.0"><Scene>
  </HAnimJoint>
 </HAnimHumanoid></Scene></X3D>)";
 
+// Per process: two test runs at once must not share files.
+std::filesystem::path tempPath(const std::string& name) {
+  return std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name);
+}
+
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / name;
+  const auto p = tempPath(name);
   std::ofstream(p) << text;
   return p.string();
 }
@@ -41,7 +46,7 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 
 TEST_CASE("hanim workspace: the equal-link arm's disk, its area and its one dextrous square") {
   const std::string in = writeTemp("hanim_ws_arm.x3d", kArm);
-  const std::string out = (std::filesystem::temp_directory_path() / "hanim_ws_out.x3d").string();
+  const std::string out = tempPath("hanim_ws_out.x3d").string();
   std::filesystem::remove(out);
   auto r = runHanim("workspace " + shellQuote(in) +
                     " --chain l_shoulder..l_elbow --tip l_wrist --samples 0 --grid 801 --voxel "
@@ -103,7 +108,7 @@ TEST_CASE("hanim workspace: bad chains are usage errors") {
 }
 
 TEST_CASE("hanim workspace --sampled-dextrous: the samples' orientation cells, no IK") {
-  const std::string in = writeTemp("hanim_ws_arm3_" + std::to_string(::getpid()) + ".x3d", kArm);
+  const std::string in = writeTemp("hanim_ws_arm3.x3d", kArm);
   auto r = runHanim("workspace " + shellQuote(in) +
                     " --chain l_shoulder..l_elbow --tip l_wrist --samples 0 --grid 801 --voxel "
                     "0.01 --sampled-dextrous --json");
