@@ -121,7 +121,9 @@ bool readAll(const fs::path& p, std::string& out) {
   return true;
 }
 
-bool copyFile(const fs::path& from, const fs::path& to, std::ostream& err) {
+}  // namespace
+
+bool copyFileCreatingFolders(const fs::path& from, const fs::path& to, std::ostream& err) {
   std::error_code ec;
   fs::create_directories(to.parent_path(), ec);
   fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
@@ -129,8 +131,6 @@ bool copyFile(const fs::path& from, const fs::path& to, std::ostream& err) {
     err << to.string() << ": error: cannot copy " << from.string() << ": " << ec.message() << "\n";
   return !ec;
 }
-
-}  // namespace
 
 // A JavaScript string literal; '<' is escaped so that no "</script" or "<!--" can end or
 // confuse the <script> element holding it.
@@ -239,7 +239,7 @@ bool copyXiteFiles(const fs::path& dist, const fs::path& folder, std::ostream& e
   }
   bool ok = true;
   for (const char* f : {"x_ite.min.js", "x_ite.css", "LICENSE.md"})
-    if (fs::exists(dist / f)) ok = copyFile(dist / f, folder / f, err) && ok;
+    if (fs::exists(dist / f)) ok = copyFileCreatingFolders(dist / f, folder / f, err) && ok;
   for (const char* d : {"assets/fonts", "assets/images", "assets/hatching", "assets/linetype"}) {
     if (!fs::is_directory(dist / d, ec)) continue;
     fs::create_directories(folder / d, ec);
@@ -277,7 +277,7 @@ bool copyXiteFiles(const fs::path& dist, const fs::path& folder, std::ostream& e
   fs::path wasmPath = dist / "assets/lib/mikktspace_bg.wasm";
   std::string assets = "window.hanimFileAssets = {";
   if (readAll(wasmPath, wasm)) {
-    ok = copyFile(wasmPath, folder / "assets/lib/mikktspace_bg.wasm", err) && ok;
+    ok = copyFileCreatingFolders(wasmPath, folder / "assets/lib/mikktspace_bg.wasm", err) && ok;
     assets += "\"assets/lib/mikktspace_bg.wasm\": \"" + base64(wasm) + "\"";
   }
   assets += "};\n";

@@ -35,6 +35,10 @@ std::string jsString(std::string_view s);
 // `s` with & < > " escaped for HTML text and attribute values.
 std::string htmlEscape(std::string_view s);
 
+// Copies one file beside a page, making its folders; says why on err when it cannot.
+bool copyFileCreatingFolders(const std::filesystem::path& from, const std::filesystem::path& to,
+                             std::ostream& err);
+
 // The page's HTML for `x3dXml` (an X3D XML document); `title` goes into <title>.
 std::string webPageHtml(std::string_view x3dXml, std::string_view title);
 

@@ -37,15 +37,6 @@ bool isFile(const fs::path& p) {
   return fs::is_regular_file(p, ec);
 }
 
-bool copyOne(const fs::path& from, const fs::path& to, std::ostream& err) {
-  std::error_code ec;
-  fs::create_directories(to.parent_path(), ec);
-  fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
-  if (ec)
-    err << to.string() << ": error: cannot copy " << from.string() << ": " << ec.message() << "\n";
-  return !ec;
-}
-
 }  // namespace
 
 std::optional<X3domFiles> findX3domFiles(const std::string& explicitDir, std::ostream& err) {
@@ -108,11 +99,11 @@ std::string x3domPageHtml(std::string_view x3dXml, std::string_view title) {
 }
 
 bool copyX3domFiles(const X3domFiles& files, const fs::path& folder, std::ostream& err) {
-  bool ok = copyOne(files.x3domDir / "x3dom.js", folder / "x3dom.js", err) &&
-            copyOne(files.x3domDir / "x3dom.css", folder / "x3dom.css", err) &&
-            copyOne(files.component, folder / "x3dom-hanim.js", err);
+  bool ok = copyFileCreatingFolders(files.x3domDir / "x3dom.js", folder / "x3dom.js", err) &&
+            copyFileCreatingFolders(files.x3domDir / "x3dom.css", folder / "x3dom.css", err) &&
+            copyFileCreatingFolders(files.component, folder / "x3dom-hanim.js", err);
   if (ok && isFile(files.x3domDir / "package.json"))
-    ok = copyOne(files.x3domDir / "package.json", folder / "package.json", err);
+    ok = copyFileCreatingFolders(files.x3domDir / "package.json", folder / "package.json", err);
   return ok;
 }
 

@@ -20,6 +20,22 @@ namespace tb = hanim::test;
 
 namespace {
 
+// The humanoid "arm": a humanoid_root at the origin holding the shoulder joint.
+Humanoid armHumanoid(parser::NodePtr shoulder, std::size_t jointCount) {
+  parser::NodePtr root = tb::node("HAnimJoint");
+  tb::set(root, "name", tb::strs(tb::FieldType::SFString, {"humanoid_root"}));
+  tb::set(root, "children", tb::kids(tb::FieldType::MFNode, {shoulder}));
+  parser::NodePtr humanoid = tb::node("HAnimHumanoid");
+  tb::set(humanoid, "name", tb::strs(tb::FieldType::SFString, {"arm"}));
+  tb::set(humanoid, "skeleton", tb::kids(tb::FieldType::MFNode, {root}));
+  parser::Scene scene;
+  tb::add(scene, humanoid);
+  Result<Humanoid> h = buildHumanoid(scene);
+  REQUIRE(h.ok());
+  REQUIRE(h.value.jointCount() == jointCount);
+  return std::move(h.value);
+}
+
 // A humanoid whose left arm lies along +X in the XY plane: shoulder at the origin, elbow at
 // (L1, 0, 0), wrist at (L1 + L2, 0, 0); shoulder and elbow turn about Z through the full circle
 // (X and Y locked by zero ranges), the wrist has no DOF in the chain.
@@ -39,17 +55,7 @@ Humanoid planarArm(double l1, double l2) {
   tb::set(elbow, "children", tb::kids(tb::FieldType::MFNode, {wrist}));
   parser::NodePtr shoulder = joint("l_shoulder", Vec3::Zero(), true);
   tb::set(shoulder, "children", tb::kids(tb::FieldType::MFNode, {elbow}));
-  parser::NodePtr root = joint("humanoid_root", Vec3::Zero(), false);
-  tb::set(root, "children", tb::kids(tb::FieldType::MFNode, {shoulder}));
-  parser::NodePtr humanoid = tb::node("HAnimHumanoid");
-  tb::set(humanoid, "name", tb::strs(tb::FieldType::SFString, {"arm"}));
-  tb::set(humanoid, "skeleton", tb::kids(tb::FieldType::MFNode, {root}));
-  parser::Scene scene;
-  tb::add(scene, humanoid);
-  Result<Humanoid> h = buildHumanoid(scene);
-  REQUIRE(h.ok());
-  REQUIRE(h.value.jointCount() == 4);
-  return std::move(h.value);
+  return armHumanoid(shoulder, 4);
 }
 
 struct Arm {
@@ -82,17 +88,7 @@ Humanoid sphericalWristArm(double l1, double l2, double d) {
   tb::set(elbow, "children", tb::kids(tb::FieldType::MFNode, {wrist}));
   parser::NodePtr shoulder = joint("l_shoulder", Vec3::Zero());
   tb::set(shoulder, "children", tb::kids(tb::FieldType::MFNode, {elbow}));
-  parser::NodePtr root = joint("humanoid_root", Vec3::Zero());
-  tb::set(root, "children", tb::kids(tb::FieldType::MFNode, {shoulder}));
-  parser::NodePtr humanoid = tb::node("HAnimHumanoid");
-  tb::set(humanoid, "name", tb::strs(tb::FieldType::SFString, {"arm"}));
-  tb::set(humanoid, "skeleton", tb::kids(tb::FieldType::MFNode, {root}));
-  parser::Scene scene;
-  tb::add(scene, humanoid);
-  Result<Humanoid> h = buildHumanoid(scene);
-  REQUIRE(h.ok());
-  REQUIRE(h.value.jointCount() == 5);
-  return std::move(h.value);
+  return armHumanoid(shoulder, 5);
 }
 
 // The closed form. The wrist centre w reaches exactly the shell ri ≤ |w| ≤ ro (ri = |L1 − L2|,
