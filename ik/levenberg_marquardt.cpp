@@ -70,7 +70,10 @@ int prepare(const IkModel& model, std::span<const Task> tasks, IkData& data) {
   IkLmScratch& s = data.lm;
   if (s.a.rows() != k) {
     s.a.resize(k, k);
-    s.llt = Eigen::LLT<Eigen::MatrixXd>(k);
+    // Sized by one factorisation, not by assigning LLT(k): that constructor leaves its
+    // ComputationInfo uninitialised and the assignment copies it (UB).
+    s.a.setIdentity();
+    if (k > 0) s.llt.compute(s.a);
     s.y.resize(k);
     s.ky.resize(k);
   }

@@ -169,7 +169,10 @@ void prepare(const IkModel& model, std::span<const Task> tasks, IkData& data, bo
       lv.rows = levels[l].second;
       lv.jh.resize(lv.rows, n);
       lv.a.resize(lv.rows, lv.rows);
-      lv.eigen = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(lv.rows);
+      // Sized by one decomposition of zeros, not by assigning SelfAdjointEigenSolver(rows): that
+      // constructor leaves its ComputationInfo uninitialised and the assignment copies it (UB).
+      lv.a.setZero();
+      if (lv.rows > 0) lv.eigen.compute(lv.a);
       lv.r.resize(lv.rows);
       lv.tmp.resize(lv.rows);
       lv.tmp2.resize(lv.rows);
