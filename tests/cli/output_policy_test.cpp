@@ -1,6 +1,7 @@
 // The writing verbs share one output policy (cli/output_file.h): an existing file is kept unless
 // --force is given, an output never replaces the input, and a failed run leaves nothing behind.
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -16,7 +17,10 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "hanim_output_policy";
+  // Per process: ctest runs the cases in parallel, and one case's atomic write must not show up
+  // as another case's leftover temporary.
+  const fs::path dir =
+      fs::temp_directory_path() / ("hanim_output_policy_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   fs::remove(dir / name);
   return dir / name;
