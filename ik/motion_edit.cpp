@@ -319,39 +319,35 @@ EditResult editClip(const Humanoid& h, const anim::Clip& clip,
                   (tr.field == anim::ChannelField::Translation && translationDof[tr.index]));
     if (!replaced) out.tracks.push_back(tr);
   }
+  // A joint's edited track, written when the edit drives it or moved it anywhere in the clip.
+  auto addTrack = [&](int j, anim::ChannelField field, bool driven, auto valueOf, auto values,
+                      auto distance) {
+    bool moved = driven;
+    for (std::size_t f = 0; f < frames && !moved; ++f)
+      moved = distance(valueOf(rest, j), valueOf(res.poses[f], j)) > 1e-9;
+    if (!moved) return;
+    anim::Track tr;
+    tr.target = anim::ChannelTarget::Joint;
+    tr.index = j;
+    tr.targetName = label(j);
+    tr.field = field;
+    tr.keys = keys;
+    for (const Pose& p : res.poses) (tr.*values).push_back(valueOf(p, j));
+    tr.source = "edit";
+    out.tracks.push_back(std::move(tr));
+  };
   for (int j = 0; j < n; ++j) {
-    if (rotationDof[j]) {
-      bool moved = drivenRotation[j];
-      for (std::size_t f = 0; f < frames && !moved; ++f)
-        moved = rest.rotation[j].angularDistance(res.poses[f].rotation[j]) > 1e-9;
-      if (moved) {
-        anim::Track tr;
-        tr.target = anim::ChannelTarget::Joint;
-        tr.index = j;
-        tr.targetName = label(j);
-        tr.field = anim::ChannelField::Rotation;
-        tr.keys = keys;
-        for (const Pose& p : res.poses) tr.rotations.push_back(p.rotation[j]);
-        tr.source = "edit";
-        out.tracks.push_back(std::move(tr));
-      }
-    }
-    if (translationDof[j]) {
-      bool moved = drivenTranslation[j];
-      for (std::size_t f = 0; f < frames && !moved; ++f)
-        moved = (rest.translation[j] - res.poses[f].translation[j]).norm() > 1e-9;
-      if (moved) {
-        anim::Track tr;
-        tr.target = anim::ChannelTarget::Joint;
-        tr.index = j;
-        tr.targetName = label(j);
-        tr.field = anim::ChannelField::Translation;
-        tr.keys = keys;
-        for (const Pose& p : res.poses) tr.vectors.push_back(p.translation[j]);
-        tr.source = "edit";
-        out.tracks.push_back(std::move(tr));
-      }
-    }
+    if (rotationDof[j])
+      addTrack(
+          j, anim::ChannelField::Rotation, drivenRotation[j],
+          [](const Pose& p, int i) -> const Quat& { return p.rotation[i]; },
+          &anim::Track::rotations,
+          [](const Quat& a, const Quat& b) { return a.angularDistance(b); });
+    if (translationDof[j])
+      addTrack(
+          j, anim::ChannelField::Translation, drivenTranslation[j],
+          [](const Pose& p, int i) -> const Vec3& { return p.translation[i]; },
+          &anim::Track::vectors, [](const Vec3& a, const Vec3& b) { return (a - b).norm(); });
   }
   return res;
 }

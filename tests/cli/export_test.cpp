@@ -177,12 +177,12 @@ TEST_CASE("hanim export moves sites out of segmentless joints: valid 4.0, sites 
     auto sites = [](const fs::path& f) {
       auto fk = runHanim("fk --json " + shellQuote(f.string()));
       REQUIRE(fk.exitCode == 0);
-      std::map<std::string, std::vector<double>> out;
-      const nlohmann::json j = nlohmann::json::parse(fk.out);
-      for (const nlohmann::json& h : j["humanoids"])
+      std::map<std::string, std::vector<double>> positions;
+      const nlohmann::json report = nlohmann::json::parse(fk.out);
+      for (const nlohmann::json& h : report["humanoids"])
         for (const nlohmann::json& site : h["sites"])
-          out[site["name"]] = site["position"].get<std::vector<double>>();
-      return out;
+          positions[site["name"]] = site["position"].get<std::vector<double>>();
+      return positions;
     };
     auto before = sites(in), after = sites(out);
     REQUIRE(before.size() == 1);
