@@ -54,9 +54,16 @@ async function main() {
           extra.push(...play.problems);
         }
         // Drawn: X3DOM's own viewpoint or default camera; the figure covers some pixels.
+        // showAll() moves the camera in a transition (NavigationInfo transitionTime, 1 s by
+        // default), so the picture is taken once the transition is over, and again a few times
+        // on a slow machine until the figure is in view.
         await r.page.evaluate(() => document.querySelector("x3d").runtime.showAll());
-        await r.page.waitForTimeout(300);
-        const shot = foregroundMask(await c.canvasShot(r.page));
+        await r.page.waitForTimeout(1200);
+        let shot = foregroundMask(await c.canvasShot(r.page));
+        for (let k = 0; k < 8 && shot.count < MIN_PIXELS; k++) {
+          await r.page.waitForTimeout(500);
+          shot = foregroundMask(await c.canvasShot(r.page));
+        }
         line += ` pixels drawn=${shot.count}`;
         if (shot.count < MIN_PIXELS) bad = true;
         if (bad) failures++;
