@@ -14,11 +14,7 @@ namespace hanim::viewer {
 namespace {
 
 Vec3 centre(const Humanoid& h, const Pose& pose, const char* name) {
-  Globals g;
-  REQUIRE(computeGlobals(h, pose, g));
-  const int j = h.findJoint(name);
-  REQUIRE_MESSAGE(j >= 0, name);
-  return g.worldCenters[j];
+  return test::worldJointCentre(h, pose, name);
 }
 
 }  // namespace

@@ -157,11 +157,7 @@ Pose readPose(const Humanoid& h, const std::string& path) {
 }
 
 Vec3 jointAt(const Humanoid& h, const Pose& pose, const char* name) {
-  Globals g;
-  REQUIRE(computeGlobals(h, pose, g));
-  const int j = h.findJoint(name);
-  REQUIRE_MESSAGE(j >= 0, name);
-  return g.worldCenters[j];
+  return test::worldJointCentre(h, pose, name);
 }
 
 }  // namespace

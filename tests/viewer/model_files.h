@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "hanim/forward_kinematics.h"
 #include "hanim/humanoid.h"
 #include "tests/support/model_files.h"
 #include "viewer/scene_geometry.h"
@@ -44,6 +45,15 @@ inline int countDrawableShapes(const parser::NodePtr& node) {
     if (const parser::Field* f = node->field(name))
       for (const parser::NodePtr& c : f->value.nodes) count += countDrawableShapes(c);
   return count;
+}
+
+// The world centre of the joint NAME in POSE (fails the test when the joint is missing).
+inline Vec3 worldJointCentre(const Humanoid& h, const Pose& pose, const char* name) {
+  Globals g;
+  REQUIRE(computeGlobals(h, pose, g));
+  const int j = h.findJoint(name);
+  REQUIRE_MESSAGE(j >= 0, name);
+  return g.worldCenters[j];
 }
 
 }  // namespace hanim::test
