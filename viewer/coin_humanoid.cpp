@@ -172,11 +172,16 @@ void CoinHumanoid::build(const parser::Scene& scene) {
   }
   humanoidTransform_ = new SoMatrixTransform;
   auto* humanoidSep = new SoSeparator;
+  humanoidSep->ref();  // freed below when no site needs it
   humanoidSep->addChild(humanoidTransform_);
   for (int s : humanoidSites)
     if (SoSeparator* g = placed(humanoid_.sites[s].origin.node, siteMatrix(s)))
       humanoidSep->addChild(g);
-  if (humanoidSep->getNumChildren() > 1) geometry_->addChild(humanoidSep);
+  if (humanoidSep->getNumChildren() > 1)
+    geometry_->addChild(humanoidSep);
+  else
+    humanoidTransform_ = nullptr;
+  humanoidSep->unref();
   stats_.segmentShapes = conv.shapes;
 
   // The skin is authored in humanoid space and drawn under the Humanoid's transform.
@@ -243,7 +248,10 @@ void CoinHumanoid::buildOverlay() {
 
   auto* joints = new SoSeparator;
   joints->addChild(overlayMaterial(1.0f, 0.8f, 0.2f));
+  // The shared marker shapes are held by a ref of their own while the loops run: with no joint
+  // or no site they would have no parent and leak.
   auto* sphere = new SoSphere;
+  sphere->ref();
   sphere->radius = markerRadius_;
   for (int j = 0; j < n; ++j) {
     auto* sep = new SoSeparator;
@@ -253,11 +261,13 @@ void CoinHumanoid::buildOverlay() {
     joints->addChild(sep);
     jointMarkers_.push_back(t);
   }
+  sphere->unref();
   overlay_->addChild(joints);
 
   auto* sites = new SoSeparator;
   sites->addChild(overlayMaterial(0.3f, 0.9f, 0.4f));
   auto* cube = new SoCube;
+  cube->ref();
   cube->width = cube->height = cube->depth = markerRadius_ * 1.2f;
   for (std::size_t s = 0; s < humanoid_.sites.size(); ++s) {
     auto* sep = new SoSeparator;
@@ -267,6 +277,7 @@ void CoinHumanoid::buildOverlay() {
     sites->addChild(sep);
     siteMarkers_.push_back(t);
   }
+  cube->unref();
   overlay_->addChild(sites);
 }
 
@@ -340,7 +351,7 @@ bool CoinHumanoid::update(const Pose& pose) {
   const int n = humanoid_.jointCount();
   for (int j = 0; j < n; ++j) jointTransforms_[j]->matrix = toSb(globals_.world[j]);
   const SbMatrix humanoidMatrix = toSb(globals_.humanoidToWorld);
-  humanoidTransform_->matrix = humanoidMatrix;
+  if (humanoidTransform_) humanoidTransform_->matrix = humanoidMatrix;
   if (skinTransform_) skinTransform_->matrix = humanoidMatrix;
 
   for (int j = 0; j < n; ++j) {

@@ -176,12 +176,14 @@ TEST_CASE("the added headlight follows the graph's own camera: a side view is li
   for (const bool side : {false, true}) {
     CAPTURE(side);
     auto* root = new SoSeparator;
+    root->ref();  // renderToImage leaves the graph to its owner
     auto* camera = new SoPerspectiveCamera;
     camera->position.setValue(side ? 10.0f : 0.0f, 0.0f, side ? 0.0f : 10.0f);
     if (side) camera->orientation.setValue(SbRotation(SbVec3f(0, 1, 0), 1.5707963f));
     root->addChild(camera);
     root->addChild(new SoCube);
     const RenderResult r = renderToImage(root, 100, 100, kGrey);
+    root->unref();
     REQUIRE(r.ok());
     CHECK(r.addedLight);
     const std::uint8_t* centre = r.image.at(50, 50);
