@@ -39,13 +39,13 @@ struct IkLevel {
 
 // Scratch of the Levenberg–Marquardt method (Method::Lm): k = min(task rows, DOFs).
 struct IkLmScratch {
-  Eigen::MatrixXd a;                // k × k: J Jᵀ + λI (rows ≤ DOFs) or Jᵀ J + λI
+  Eigen::MatrixXd a;  // k × k: J Jᵀ + λI (rows ≤ DOFs) or Jᵀ J + λI
   // Of a. Built from an empty matrix because LLT() leaves its ComputationInfo unset, and moving
   // an IkData would read it (UBSan: invalid enum load).
   Eigen::LLT<Eigen::MatrixXd> llt{Eigen::MatrixXd(0, 0)};
-  Eigen::VectorXd r, y;             // rows: the error left after the fixed DOFs; A⁻¹ r
-  Eigen::VectorXd z, jz, ky, kz;    // DOFs / rows: the posture step and its projection
-  double lengthScale = 1;           // position rows are divided by it (metres → radians)
+  Eigen::VectorXd r, y;           // rows: the error left after the fixed DOFs; A⁻¹ r
+  Eigen::VectorXd z, jz, ky, kz;  // DOFs / rows: the posture step and its projection
+  double lengthScale = 1;         // position rows are divided by it (metres → radians)
 };
 
 struct IkData {
