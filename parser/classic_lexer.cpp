@@ -37,6 +37,14 @@ bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 }  // namespace
 
+bool isClassicIdentifier(std::string_view s, bool x3d) {
+  const auto& cls = x3d ? kX3dClasses : kVrmlClasses;
+  if (s.empty() || !(cls[static_cast<unsigned char>(s[0])] & kIdFirst)) return false;
+  for (char c : s)
+    if (!(cls[static_cast<unsigned char>(c)] & kIdRest)) return false;
+  return true;
+}
+
 std::string unescapeString(const Token& t) {
   if (!t.escaped) return std::string(t.text);
   std::string out;

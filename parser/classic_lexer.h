@@ -39,6 +39,10 @@ struct Token {
 // The value of a string token: `\x` stands for `x` (the classic encoding escapes `"` and `\`).
 std::string unescapeString(const Token& t);
 
+// Whether `s` reads back as one identifier token (in X3D, ':' ends one). Writers check names
+// that came from XML, which allows any text.
+bool isClassicIdentifier(std::string_view s, bool x3d);
+
 class ClassicLexer {
  public:
   // Lexes text[offset..]; `start` is the location of text[offset]. Lexical errors

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "parser/classic_lexer.h"
 #include "parser/detail/write_common.h"
 #include "parser/node_table.h"
 
@@ -204,11 +205,16 @@ class ClassicWriter {
   }
 
   // A declaration whose type the reader did not know (an extension such as SFQuaternion) is
-  // written with the type name it had; one without a name cannot be declared: left out, warned.
+  // written with the type name it had; one without a name, or with a name that is no classic
+  // identifier (XML allows any text), cannot be declared: left out, warned.
   bool unknownType(const FieldDecl& f, const std::string& owner) {
-    if (f.type != FieldType::Unknown || !f.typeName.empty()) return false;
-    ctx_.warn("classic-cannot-express", f.loc,
-              "the field " + owner + "." + f.name + " has an unknown type; it is not written");
+    if (f.type != FieldType::Unknown) return false;
+    if (isClassicIdentifier(f.typeName, !vrml97_)) return false;
+    ctx_.warn(
+        "classic-cannot-express", f.loc,
+        "the field " + owner + "." + f.name +
+            (f.typeName.empty() ? " has an unknown type" : " has the type '" + f.typeName + "'") +
+            ", which this encoding cannot spell; it is not written");
     return true;
   }
 
@@ -228,7 +234,8 @@ class ClassicWriter {
     out_ += ' ';
     if (f.hasValue) {
       ctx_.checkFinite(f.value, f.name, f.loc);
-      value(f.value, f.type, scope, depth);
+      // An unknown type's value is what the reader made of it: raw text, or nodes.
+      value(f.value, f.type == FieldType::Unknown ? f.value.type : f.type, scope, depth);
     } else {
       emptyValue(f.type);
     }

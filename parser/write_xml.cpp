@@ -173,8 +173,7 @@ class XmlWriter {
     if (!appendXmlName(out_, name)) cannotExpress("the name '" + std::string(name) + "'");
     out_ += "='";
     if (!appendEscaped(out_, value))
-      cannotExpress("characters in the value of '" + std::string(name) +
-                    "' (written as U+FFFD)");
+      cannotExpress("characters in the value of '" + std::string(name) + "' (written as U+FFFD)");
     out_ += '\'';
   }
   // Where the last node or field being written came from, for the warnings below.
@@ -298,8 +297,10 @@ class XmlWriter {
     if (!f.documentation.empty()) attr("documentation", f.documentation);
     withValue = withValue && f.hasValue;
     if (withValue) ctx_.checkFinite(f.value, f.name, f.loc);
-    if (withValue && !isNodeType(f.type)) attr("value", valueText(f.value));
-    if (!withValue || !isNodeType(f.type) || f.value.nodes.empty()) {
+    // An unknown type's value is what the reader made of it: raw text, or nodes.
+    const bool nodes = isNodeType(f.type == FieldType::Unknown ? f.value.type : f.type);
+    if (withValue && !nodes) attr("value", valueText(f.value));
+    if (!withValue || !nodes || f.value.nodes.empty()) {
       out_ += "/>";
       return;
     }
@@ -314,11 +315,13 @@ class XmlWriter {
   // unknown types whenever the field is not "children" or the source spelled one out. A
   // built-in node also keeps one spelled out for the field it is in (HAnimMotion's 'motions',
   // which viewers with an older default need).
-  void containerField(const Node& n, bool proto, const std::string* field) {
+  void containerField(const Node& n, bool proto, const std::string* field, bool unknownParent) {
     if (!field) return;
     const NodeTypeInfo* info = proto ? nullptr : typeInfo(n);
     bool needed;
-    if (info)
+    if (unknownParent)  // the reader puts what is not spelled out in 'children'
+      needed = *field != "children" || !n.containerField.empty();
+    else if (info)
       needed = *field != info->containerField || n.containerField == *field;
     else if (proto)
       needed = *field != "children";
@@ -348,7 +351,8 @@ class XmlWriter {
 
   // `field`: the containing field of a node child, nullptr at the top of a body or inside
   // <field>/<fieldValue>, where no containerField is needed.
-  void node(const NodePtr& np, const std::string* field, Scope& scope, int depth) {
+  void node(const NodePtr& np, const std::string* field, Scope& scope, int depth,
+            bool unknownParent = false) {
     if (!np) {
       // An empty slot of an MFNode list, in X_ITE's spelling (the XML reader accepts it); its
       // containerField is always given since there is no node type to infer it from.
@@ -366,7 +370,7 @@ class XmlWriter {
     open(n, proto);
     if (!def.empty() && (scope.written.count(&n) || isImportedReference(n))) {
       attr("USE", def);
-      containerField(n, proto, field);
+      containerField(n, proto, field, unknownParent);
       out_ += "/>";
       return;
     }
@@ -381,7 +385,7 @@ class XmlWriter {
       }
       attr(f.name, valueText(f.value));
     }
-    containerField(n, proto, field);
+    containerField(n, proto, field, unknownParent);
     if (!hasChildren) {
       out_ += "/>";
       return;
@@ -405,7 +409,8 @@ class XmlWriter {
       if (proto) {
         fieldValue(f, scope, depth + 1);
       } else if (isNodeType(f.value.type)) {
-        for (const NodePtr& c : f.value.nodes) node(c, &f.name, scope, depth + 1);
+        const bool unknown = n.unknownType || !typeInfo(n);
+        for (const NodePtr& c : f.value.nodes) node(c, &f.name, scope, depth + 1, unknown);
       }
     }
     newline(depth);
