@@ -97,6 +97,13 @@ class ClassicWriter {
   void cannot(SourceLoc loc, const std::string& what) {
     ctx_.warn("vrml97-cannot-express", loc, "VRML97 cannot express " + what);
   }
+  // XML allows names that this syntax cannot spell (a space in a field name, ':' in X3D): they
+  // are written as they are, with a warning that they will not read back.
+  void checkSpelling(SourceLoc loc, const std::string& what, const std::string& name) {
+    if (!isClassicIdentifier(name, !vrml97_))
+      ctx_.warn("classic-cannot-express", loc,
+                what + " '" + name + "' is not a classic identifier: it will not read back");
+  }
 
   void header() {
     const Scene& s = ctx_.scene;
@@ -370,6 +377,7 @@ class ClassicWriter {
     const NodeTypeInfo* info = proto ? nullptr : typeInfo(n);
     if (vrml97_ && info && !info->inVrml97)
       cannot(n.loc, "the X3D node type " + n.type + (def.empty() ? "" : " (DEF " + def + ")"));
+    checkSpelling(n.loc, "the node type", n.type);
     if (!def.empty()) out_ += "DEF " + def + " ";
     out_ += n.type + " {";
     bool empty = true;
@@ -399,6 +407,7 @@ class ClassicWriter {
     for (std::size_t i = 0; i < n.userFields.size(); ++i) {
       const FieldDecl& f = n.userFields[i];
       if (unknownType(f, n.type)) continue;  // its IS connection, if any, goes with it
+      checkSpelling(f.loc, "the field name", f.name);
       if (vrml97_) {
         if (!inVrml97(f.type))
           cannot(f.loc, "the field type " + std::string(fieldTypeName(f.type)) + " of " + n.type +
