@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
 #include "cli/output_file.h"
+#include "cli/read_input.h"
 #include "cli/x3d4_output.h"
 #include "parser/read.h"
 #include "parser/write.h"
@@ -50,7 +51,7 @@ int run(const Opts& o) {
     }
     return code;
   };
-  parser::ReadResult r = parser::readScene(o.humanoid);
+  parser::ReadResult r = readInput(o.humanoid);
   diags.append(r.diagnostics);
   if (!r.ok()) return finish(kExitUnreadable, {});
   Result<Humanoid> built = buildHumanoid(r.scene);

@@ -4,6 +4,7 @@
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "cli/read_input.h"
 #include "hanim/checks.h"
 #include "hanim/humanoid.h"
 #include "parser/read.h"
@@ -37,7 +38,7 @@ int run(const Opts& o) {
   bool anyUnreadable = false, anyErrors = false;
   nlohmann::json files = nlohmann::json::array();
   for (const std::string& file : o.files) {
-    parser::ReadResult read = parser::readScene(file);
+    parser::ReadResult read = readInput(file);
     const bool unreadable = read.scene.body.statements.empty() && read.diagnostics.hasErrors();
     // Reader and builder problems that make the file wrong (reader warnings are `info`'s job).
     parser::Diagnostics general;

@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
 #include "cli/output_file.h"
+#include "cli/read_input.h"
 #include "hanim/x3d4_export_components.h"
 #include "parser/read.h"
 #include "parser/write.h"
@@ -21,7 +22,7 @@ int run(const Opts& o) {
   std::optional<parser::Encoding> enc = outputEncoding(o.out.path, o.to, "convert", std::cerr);
   if (!enc) return kExitUnreadable;
   if (!checkOutput(o.out, {o.in}, std::cerr)) return kExitErrors;
-  parser::ReadResult r = parser::readScene(o.in);
+  parser::ReadResult r = readInput(o.in);
   printDiagnostics(r.diagnostics);
   if (!r.ok()) {
     std::cerr << o.in << ": error: not converted (" << r.diagnostics.errorCount() << " errors)\n";

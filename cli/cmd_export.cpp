@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
 #include "cli/output_file.h"
+#include "cli/read_input.h"
 #include "cli/web_page.h"
 #include "cli/x3dom_page.h"
 #include "hanim/x3d4_export.h"
@@ -64,7 +65,7 @@ int run(const Opts& o) {
   if (o.html && x3dom && !(x3domFiles = findX3domFiles(o.x3domDir, std::cerr)))
     return kExitUnreadable;
 
-  parser::ReadResult r = parser::readScene(o.in);
+  parser::ReadResult r = readInput(o.in);
   parser::Diagnostics diags = r.diagnostics;
   if (!r.ok()) {
     printDiagnostics(diags);

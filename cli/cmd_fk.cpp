@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "cli/read_input.h"
 #include "hanim/forward_kinematics.h"
 #include "hanim/humanoid.h"
 #include "hanim/pose_file.h"
@@ -29,7 +30,7 @@ nlohmann::json rows(const Affine& a) {
 }
 
 int run(const Opts& o) {
-  parser::ReadResult read = parser::readScene(o.file);
+  parser::ReadResult read = readInput(o.file);
   if (read.scene.body.statements.empty() && read.diagnostics.hasErrors()) {
     printDiagnostics(read.diagnostics);
     return kExitUnreadable;

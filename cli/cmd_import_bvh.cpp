@@ -18,6 +18,7 @@
 #include "cli/diagnostics_output.h"
 #include "cli/output_file.h"
 #include "cli/progress_bar.h"
+#include "cli/read_input.h"
 #include "cli/x3d4_output.h"
 #include "parser/read.h"
 #include "parser/write.h"
@@ -160,7 +161,7 @@ int run(const Opts& o) {
     for (std::size_t j = 0; j < m.jointCount(); ++j)
       mapping.push_back({{"bvh", m.names[j]}, {"hanim", names[j]}, {"joint", sk.jointNames[j]}});
   } else {
-    parser::ReadResult target = parser::readScene(o.onto);
+    parser::ReadResult target = readInput(o.onto);
     diags.append(target.diagnostics);
     if (!target.ok()) {
       printDiagnostics(diags);

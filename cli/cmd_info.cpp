@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
 #include "cli/info_clips.h"
+#include "cli/read_input.h"
 #include "hanim/checks.h"
 #include "hanim/humanoid.h"
 #include "hanim/skin.h"
@@ -83,7 +84,7 @@ void printHumanoid(const Humanoid& h, const HumanoidReport& r) {
 }
 
 int run(const Opts& o) {
-  parser::ReadResult r = parser::readScene(o.file);
+  parser::ReadResult r = readInput(o.file);
   const parser::Scene& sc = r.scene;
   std::map<std::string, int> nodeCounts;
   std::vector<std::string> defs;

@@ -8,6 +8,7 @@
 #include "anim/scene_animation.h"
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "cli/read_input.h"
 #include "hanim/forward_kinematics.h"
 #include "parser/read.h"
 
@@ -35,7 +36,7 @@ int run(const Opts& o) {
               << "'\n";
     return kExitUnreadable;
   }
-  parser::ReadResult r = parser::readScene(o.file);
+  parser::ReadResult r = readInput(o.file);
   if (r.scene.body.statements.empty() && r.diagnostics.hasErrors()) {
     printDiagnostics(r.diagnostics);
     return kExitUnreadable;

@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
 #include "cli/output_file.h"
+#include "cli/read_input.h"
 #include "hanim/upgrade.h"
 #include "parser/read.h"
 #include "parser/write.h"
@@ -57,7 +58,7 @@ int run(const Opts& o) {
     return kExitUnreadable;
   }
   if (!checkOutput(o.out, {o.in}, std::cerr)) return kExitErrors;
-  parser::ReadResult r = parser::readScene(o.in);
+  parser::ReadResult r = readInput(o.in);
   if (!r.ok()) {
     printDiagnostics(r.diagnostics);
     std::cerr << o.in << ": error: not upgraded (" << r.diagnostics.errorCount() << " errors)\n";

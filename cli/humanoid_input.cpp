@@ -2,11 +2,12 @@
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "cli/read_input.h"
 
 namespace hanim::cli {
 
 int loadHumanoidInput(const std::string& path, HumanoidInput& in) {
-  in.read = parser::readScene(path);
+  in.read = readInput(path);
   printDiagnostics(in.read.diagnostics);
   if (!in.read.ok()) return kExitUnreadable;
   Result<Humanoid> built = buildHumanoid(in.read.scene);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/read_input.h"
 
 namespace hanim::cli {
 std::vector<CommandEntry>& commandRegistry() {
@@ -15,6 +16,11 @@ std::vector<CommandEntry>& commandRegistry() {
 int main(int argc, char** argv) {
   CLI::App app{"hanim: open, animate and export H-Anim humanoids"};
   app.require_subcommand(1);
+  // Given before or after the verb (fallthrough), it applies to every file the verb reads.
+  app.add_flag("--allow-outside-folder", hanim::cli::inputReadOptions().allowOutsideFolder,
+               "Let EXTERNPROTO and Inline URLs leave the model's folder (absolute paths, '..', "
+               "symlinks out of it); refused by default");
+  app.fallthrough();
   int exitCode = hanim::cli::kExitOk;
   auto entries = hanim::cli::commandRegistry();
   std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {

@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "cli/read_input.h"
 #include "parser/read.h"
 #include "viewer/pose_json.h"
 
@@ -12,7 +13,7 @@ namespace hanim::cli {
 
 int loadViewerInput(const std::string& verb, const std::string& file, const std::string& poseFile,
                     ViewerInput& out) {
-  parser::ReadResult read = parser::readScene(file);
+  parser::ReadResult read = readInput(file);
   printDiagnostics(read.diagnostics);
   if (read.scene.body.statements.empty() && read.diagnostics.hasErrors()) return kExitUnreadable;
   out.hadErrors = read.diagnostics.hasErrors();

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/support/paths.h"
@@ -155,4 +156,32 @@ TEST_CASE("hanim convert adds the component statements the header lacks, with a 
   CHECK(j["version"] == "3.2");
   CHECK(j["components"].dump().find("H-Anim") != std::string::npos);
   CHECK(j["components"].dump().find("Networking") != std::string::npos);
+}
+
+// The readers refuse URLs that leave the model's folder; --allow-outside-folder, before or
+// after the verb, lets them through for every file the verb reads.
+TEST_CASE("hanim reads an EXTERNPROTO outside the model's folder only with --allow-outside-folder") {
+  TempDir t;
+  fs::create_directories(t.path / "model");
+  fs::create_directories(t.path / "protos");
+  {
+    std::ofstream(t.path / "protos" / "thing.wrl")
+        << "#VRML V2.0 utf8\nPROTO Thing [ field SFFloat size 1 ] { Group { } }\n";
+    std::ofstream(t.path / "model" / "scene.wrl")
+        << "#VRML V2.0 utf8\nEXTERNPROTO Thing [ field SFFloat size ] \"../protos/thing.wrl\"\n"
+           "Thing { }\n";
+  }
+  const std::string scene = shellQuote((t.path / "model" / "scene.wrl").string());
+  const auto refused = runHanim("info " + scene);
+  CHECK(refused.exitCode == 0);  // a warning: the instance is kept, unexpanded
+  CHECK(refused.err.find("scene.wrl:2:1: warning: EXTERNPROTO 'Thing' not resolved: URL "
+                         "'../protos/thing.wrl' leaves the model's folder and is refused") !=
+        std::string::npos);
+  for (const std::string& args : {"info --allow-outside-folder " + scene,
+                                  "--allow-outside-folder info " + scene}) {
+    CAPTURE(args);
+    const auto allowed = runHanim(args);
+    CHECK(allowed.exitCode == 0);
+    CHECK(allowed.err.find("not resolved") == std::string::npos);
+  }
 }
