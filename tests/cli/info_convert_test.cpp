@@ -160,7 +160,8 @@ TEST_CASE("hanim convert adds the component statements the header lacks, with a 
 
 // The readers refuse URLs that leave the model's folder; --allow-outside-folder, before or
 // after the verb, lets them through for every file the verb reads.
-TEST_CASE("hanim reads an EXTERNPROTO outside the model's folder only with --allow-outside-folder") {
+TEST_CASE(
+    "hanim reads an EXTERNPROTO outside the model's folder only with --allow-outside-folder") {
   TempDir t;
   fs::create_directories(t.path / "model");
   fs::create_directories(t.path / "protos");
@@ -177,8 +178,8 @@ TEST_CASE("hanim reads an EXTERNPROTO outside the model's folder only with --all
   CHECK(refused.err.find("scene.wrl:2:1: warning: EXTERNPROTO 'Thing' not resolved: URL "
                          "'../protos/thing.wrl' leaves the model's folder and is refused") !=
         std::string::npos);
-  for (const std::string& args : {"info --allow-outside-folder " + scene,
-                                  "--allow-outside-folder info " + scene}) {
+  for (const std::string& args :
+       {"info --allow-outside-folder " + scene, "--allow-outside-folder info " + scene}) {
     CAPTURE(args);
     const auto allowed = runHanim(args);
     CHECK(allowed.exitCode == 0);
