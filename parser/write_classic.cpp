@@ -241,8 +241,7 @@ class ClassicWriter {
     out_ += ' ';
     if (f.hasValue) {
       ctx_.checkFinite(f.value, f.name, f.loc);
-      // An unknown type's value is what the reader made of it: raw text, or nodes.
-      value(f.value, f.type == FieldType::Unknown ? f.value.type : f.type, scope, depth);
+      value(f.value, declValueType(f), scope, depth);
     } else {
       emptyValue(f.type);
     }

@@ -297,8 +297,7 @@ class XmlWriter {
     if (!f.documentation.empty()) attr("documentation", f.documentation);
     withValue = withValue && f.hasValue;
     if (withValue) ctx_.checkFinite(f.value, f.name, f.loc);
-    // An unknown type's value is what the reader made of it: raw text, or nodes.
-    const bool nodes = isNodeType(f.type == FieldType::Unknown ? f.value.type : f.type);
+    const bool nodes = isNodeType(declValueType(f));
     if (withValue && !nodes) attr("value", valueText(f.value));
     if (!withValue || !nodes || f.value.nodes.empty()) {
       out_ += "/>";
@@ -312,7 +311,8 @@ class XmlWriter {
 
   // containerField is written only where the reader could not infer it: when the containing
   // field differs from the child type's default ("children" for PROTO instances), and for
-  // unknown types whenever the field is not "children" or the source spelled one out. A
+  // unknown types, and for any child of an unknown parent (the reader puts those in 'children'),
+  // whenever the field is not "children" or the source spelled one out. A
   // built-in node also keeps one spelled out for the field it is in (HAnimMotion's 'motions',
   // which viewers with an older default need).
   void containerField(const Node& n, bool proto, const std::string* field, bool unknownParent) {

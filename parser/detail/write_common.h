@@ -43,6 +43,12 @@ inline bool isImportedReference(const Node& n) { return n.type.empty() && !n.def
 // Node type info from the node, or the node table when a hand-built node carries none.
 const NodeTypeInfo* typeInfo(const Node& n);
 
+// The type to write a declaration's value as. For a type the reader did not know, the value is
+// what the reader made of it: raw text, or nodes.
+inline FieldType declValueType(const FieldDecl& f) {
+  return f.type == FieldType::Unknown ? f.value.type : f.type;
+}
+
 // Shared state of one writeScene call.
 struct WriteContext {
   const Scene& scene;
