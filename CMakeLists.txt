@@ -48,6 +48,9 @@ find_package(ZLIB REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json REQUIRED)  # hanim/pose_file.cpp (header-only, private)
+# glTF / GLB / VRM (gltf/): Debian's TinyGLTF shared library does the JSON, base64, GLB chunks
+# and image decoding; our code is the mapping to and from H-Anim.
+find_package(TinyGLTF REQUIRED)
 
 # hanim::core = parser + hanim + ik. Sources are picked up by folder so adding a file needs no
 # edit here; tests/<folder>/*_test.cpp likewise.
@@ -55,12 +58,13 @@ file(GLOB HANIM_CORE_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/parser/*.cpp ${PROJECT_SOURCE_DIR}/parser/detail/*.cpp
      ${PROJECT_SOURCE_DIR}/hanim/*.cpp ${PROJECT_SOURCE_DIR}/hanim/detail/*.cpp
      ${PROJECT_SOURCE_DIR}/anim/*.cpp ${PROJECT_SOURCE_DIR}/anim/detail/*.cpp
+     ${PROJECT_SOURCE_DIR}/gltf/*.cpp ${PROJECT_SOURCE_DIR}/gltf/detail/*.cpp
      ${PROJECT_SOURCE_DIR}/ik/*.cpp ${PROJECT_SOURCE_DIR}/ik/detail/*.cpp)
 add_library(hanim_core ${HANIM_CORE_SOURCES})
 add_library(hanim::core ALIAS hanim_core)
 target_include_directories(hanim_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
-target_link_libraries(hanim_core PUBLIC Eigen3::Eigen PRIVATE LibXml2::LibXml2 ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:hanim_warnings>)
+target_link_libraries(hanim_core PUBLIC Eigen3::Eigen PRIVATE LibXml2::LibXml2 ZLIB::ZLIB TinyGLTF::TinyGLTF $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:hanim_warnings>)
 
 if(HANIM_BUILD_VIEWER)
   add_subdirectory(viewer)
@@ -80,8 +84,8 @@ endif()
 
 include(GNUInstallDirs)
 install(TARGETS hanim_core EXPORT hanimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY parser hanim anim ik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY parser hanim anim gltf ik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(EXPORT hanimTargets NAMESPACE hanim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hanim)
 file(WRITE ${PROJECT_BINARY_DIR}/hanimConfig.cmake
-     "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3)\nfind_dependency(LibXml2)\nfind_dependency(ZLIB)\ninclude(\${CMAKE_CURRENT_LIST_DIR}/hanimTargets.cmake)\n")
+     "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3)\nfind_dependency(LibXml2)\nfind_dependency(ZLIB)\nfind_dependency(TinyGLTF)\ninclude(\${CMAKE_CURRENT_LIST_DIR}/hanimTargets.cmake)\n")
 install(FILES ${PROJECT_BINARY_DIR}/hanimConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hanim)

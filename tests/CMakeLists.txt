@@ -3,7 +3,7 @@ include(doctest)
 
 # One binary per folder of tests/ (parser_tests, hanim_tests, ...), run from the project root so
 # that ../shared/... paths work as they do for users.
-foreach(suite parser hanim anim ik cli viewer)
+foreach(suite parser hanim anim gltf ik cli viewer)
   file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
   if(NOT suite_sources)
     continue()
@@ -32,7 +32,7 @@ foreach(suite parser hanim anim ik cli viewer)
       target_compile_definitions(${suite}_tests PRIVATE HANIM_HAVE_KDL=1)
     endif()
   endif()
-  if(suite STREQUAL "anim")
+  if(suite STREQUAL "anim" OR suite STREQUAL "gltf")
     # The X_ITE cross-check reads web/xite/inspect.js's JSON output.
     find_package(nlohmann_json REQUIRED)
     target_link_libraries(${suite}_tests PRIVATE nlohmann_json::nlohmann_json)
