@@ -1,5 +1,7 @@
 #include "cli/read_input.h"
 
+#include "gltf/read_any_scene.h"
+
 namespace hanim::cli {
 
 parser::ReadOptions& inputReadOptions() {
@@ -8,7 +10,9 @@ parser::ReadOptions& inputReadOptions() {
 }
 
 parser::ReadResult readInput(const std::string& path) {
-  return parser::readScene(path, inputReadOptions());
+  gltf::GltfReadOptions options;
+  options.read = inputReadOptions();
+  return gltf::readAnyScene(path, options);
 }
 
 }  // namespace hanim::cli

@@ -1,9 +1,11 @@
-// How every verb reads its input files: parser::readScene with the options the global flags set
-// (`--allow-outside-folder`), so a flag given once applies to whatever the verb reads.
+// How every verb reads its input files: VRML97 / X3D / glTF / GLB / VRM by content
+// (gltf/read_any_scene.h) with the options the global flags set (`--allow-outside-folder`), so a
+// flag given once applies to whatever the verb reads.
 #pragma once
 
 #include <string>
 
+#include "gltf/read_gltf.h"
 #include "parser/read.h"
 
 namespace hanim::cli {

@@ -1,0 +1,17 @@
+// One entry point for every file hanim reads: glTF / GLB / VRM (read_gltf.h) when the content
+// says so (GLB magic, or JSON with a top-level "asset"), else VRML97 / X3D (parser/read.h).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "gltf/read_gltf.h"
+#include "parser/read.h"
+
+namespace hanim::gltf {
+
+parser::ReadResult readAnySceneFromMemory(std::string_view bytes, const std::string& name,
+                                          const GltfReadOptions& options = {});
+parser::ReadResult readAnyScene(const std::string& path, const GltfReadOptions& options = {});
+
+}  // namespace hanim::gltf

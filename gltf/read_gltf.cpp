@@ -1,0 +1,279 @@
+// readGltf: bytes → (JSON checked, URIs checked) → TinyGLTF model → humanoids, meshes, clips.
+#include "gltf/read_gltf.h"
+
+#include <tiny_gltf.h>
+
+#include <cstring>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "gltf/detail/gltf_scene.h"
+#include "parser/file_bytes.h"
+#include "parser/local_url.h"
+#include "parser/scene_build.h"
+
+namespace hanim::gltf {
+
+using detail::GltfSource;
+
+namespace {
+
+bool isGlb(std::string_view b) { return b.size() >= 4 && b.substr(0, 4) == "glTF"; }
+
+// The top-level member names of a JSON object, read without parsing the values (strings are
+// skipped with their escapes), up to the first `limit` bytes.
+bool topLevelHasKey(std::string_view b, std::string_view key) {
+  int depth = 0;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    const char c = b[i];
+    if (c == '"') {
+      const std::size_t start = ++i;
+      while (i < b.size() && b[i] != '"') i += b[i] == '\\' ? 2 : 1;
+      if (i >= b.size()) return false;
+      if (depth != 1) continue;
+      std::size_t j = i + 1;
+      while (j < b.size() && std::isspace(static_cast<unsigned char>(b[j]))) ++j;
+      if (j < b.size() && b[j] == ':' && b.substr(start, i - start) == key) return true;
+    } else if (c == '{' || c == '[') {
+      ++depth;
+    } else if (c == '}' || c == ']') {
+      if (--depth <= 0) return false;
+    }
+  }
+  return false;
+}
+
+// The JSON text: the whole file, or a GLB's first chunk. False with an error when truncated.
+bool jsonText(std::string_view bytes, const std::string& name, std::string_view& json,
+              parser::Diagnostics& diags) {
+  if (!isGlb(bytes)) {
+    json = bytes;
+    return true;
+  }
+  auto u32 = [&](std::size_t at) {
+    std::uint32_t v;
+    std::memcpy(&v, bytes.data() + at, 4);
+    return v;
+  };
+  if (bytes.size() < 20) {
+    diags.error("glb-truncated", name, {}, "GLB file of " + std::to_string(bytes.size()) +
+                                               " bytes: shorter than its 20-byte headers");
+    return false;
+  }
+  const std::uint32_t version = u32(4), length = u32(8), chunk = u32(12), type = u32(16);
+  if (version != 2) {
+    diags.error("glb-version", name, {}, "GLB container version " + std::to_string(version) +
+                                             ", not 2");
+    return false;
+  }
+  if (length > bytes.size() || chunk > bytes.size() - 20 || type != 0x4E4F534A) {
+    diags.error("glb-truncated", name, {},
+                "GLB header says " + std::to_string(length) + " bytes and a JSON chunk of " +
+                    std::to_string(chunk) + ", the file has " + std::to_string(bytes.size()) +
+                    (type != 0x4E4F534A ? " (and the first chunk is not JSON)" : ""));
+    return false;
+  }
+  json = bytes.substr(20, chunk);
+  return true;
+}
+
+bool parseJson(std::string_view json, const std::string& name, bool located, nlohmann::json& out,
+               parser::Diagnostics& diags) {
+  try {
+    out = nlohmann::json::parse(json);
+  } catch (const nlohmann::json::parse_error& e) {
+    diags.error("gltf-json", name,
+                located ? parser::sourceLocAt(json, e.byte > 0 ? e.byte - 1 : 0) : parser::SourceLoc{},
+                std::string("not valid JSON: ") + e.what());
+    return false;
+  }
+  if (!out.is_object()) {
+    diags.error("gltf-json", name, located ? parser::SourceLoc{1, 1} : parser::SourceLoc{},
+                "a glTF file is a JSON object");
+    return false;
+  }
+  return true;
+}
+
+// Buffer and image URIs that are files must stay in the model's folder (as EXTERNPROTO URLs).
+bool checkUris(const GltfSource& src, const nlohmann::json& j, bool allowOutside) {
+  bool ok = true;
+  for (const char* array : {"buffers", "images"}) {
+    auto it = j.find(array);
+    if (it == j.end() || !it->is_array()) continue;
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const auto& e = (*it)[i];
+      if (!e.is_object() || !e.contains("uri") || !e["uri"].is_string()) continue;
+      const std::string uri = e["uri"].get<std::string>();
+      if (uri.rfind("data:", 0) == 0) continue;
+      parser::LocalUrl lu = parser::resolveLocalUrl(src.file, uri, allowOutside);
+      if (lu.path.empty()) {
+        src.error("gltf-uri-refused", detail::pointer(array, static_cast<int>(i), "uri"),
+                  "'" + uri + "' not read: " + lu.refusal);
+        ok = false;
+      }
+    }
+  }
+  return ok;
+}
+
+struct LoadContext {
+  GltfSource* src;
+  std::size_t maxBytes;
+};
+
+bool captureImage(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
+                  const unsigned char* bytes, int size, void* user) {
+  auto* ctx = static_cast<LoadContext*>(user);
+  if (index < 0 || size < 0) return false;
+  auto& store = ctx->src->imageBytes;
+  if (store.size() <= static_cast<std::size_t>(index)) {
+    store.resize(index + 1);
+    ctx->src->imageMime.resize(index + 1);
+  }
+  store[index].assign(reinterpret_cast<const char*>(bytes), static_cast<std::size_t>(size));
+  std::string mime = image->mimeType;
+  if (size >= 4 && bytes[0] == 0x89 && bytes[1] == 'P') mime = "image/png";
+  if (size >= 2 && bytes[0] == 0xFF && bytes[1] == 0xD8) mime = "image/jpeg";
+  ctx->src->imageMime[index] = mime.empty() ? "application/octet-stream" : mime;
+  image->as_is = true;
+  return true;
+}
+
+bool fileExists(const std::string& path, void*) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec);
+}
+// No ~ or $VAR expansion: URIs are file names, already checked.
+std::string keepPath(const std::string& path, void*) { return path; }
+bool readWhole(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+               void* user) {
+  std::string bytes, error;
+  if (!parser::readFileBytes(path, bytes, static_cast<LoadContext*>(user)->maxBytes, error)) {
+    if (err) *err += error;
+    return false;
+  }
+  out->assign(bytes.begin(), bytes.end());
+  return true;
+}
+bool refuseWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) {
+  return false;
+}
+
+bool loadModel(std::string_view bytes, const std::string& name, LoadContext& ctx,
+               tinygltf::Model& model, parser::Diagnostics& diags) {
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(&captureImage, &ctx);
+  loader.SetFsCallbacks({&fileExists, &keepPath, &readWhole, &refuseWrite, &ctx});
+  std::string err, warn;
+  const std::string dir = std::filesystem::path(name).parent_path().string();
+  const bool ok =
+      isGlb(bytes)
+          ? loader.LoadBinaryFromMemory(&model, &err, &warn,
+                                        reinterpret_cast<const unsigned char*>(bytes.data()),
+                                        static_cast<unsigned int>(bytes.size()), dir)
+          : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
+                                       static_cast<unsigned int>(bytes.size()), dir);
+  if (!warn.empty()) diags.warning("gltf-load", name, {}, "TinyGLTF: " + warn);
+  if (!ok || !err.empty()) {
+    diags.error("gltf-load", name, {}, "not a readable glTF: " + (err.empty() ? "unknown" : err));
+    return false;
+  }
+  return true;
+}
+
+void sceneHeader(parser::Scene& scene, const tinygltf::Model& m) {
+  scene.encoding = parser::Encoding::Xml;
+  scene.version = "4.0";
+  scene.profile = "Full";
+  if (!m.asset.generator.empty()) scene.metas.push_back({"generator", m.asset.generator, {}, {}});
+  if (!m.asset.copyright.empty()) scene.metas.push_back({"copyright", m.asset.copyright, {}, {}});
+}
+
+// Meshes no humanoid claimed, in rest world coordinates, at the top of the scene.
+void addOtherMeshes(detail::BuildContext& ctx, const std::set<int>& claimed) {
+  for (int node : ctx.graph.order) {
+    const tinygltf::Node& n = ctx.src.model->nodes[node];
+    if (n.mesh < 0 || n.skin >= 0 || claimed.count(node) ||
+        n.mesh >= static_cast<int>(ctx.src.model->meshes.size()))
+      continue;
+    for (int p = 0; p < static_cast<int>(ctx.src.model->meshes[n.mesh].primitives.size()); ++p) {
+      detail::MeshData m;
+      if (!detail::readPrimitive(ctx.src, n.mesh, p, m)) continue;
+      const detail::Mat4& w = ctx.graph.world[node];
+      for (auto& v : m.positions) v = w.topLeftCorner<3, 3>() * v + w.topRightCorner<3, 1>();
+      const Eigen::Matrix3d nm = w.topLeftCorner<3, 3>().inverse().transpose();
+      for (auto& v : m.normals) v = (nm * v).normalized();
+      ctx.scene.body.statements.emplace_back(
+          detail::makeShape(m, ctx.appearances, nullptr, nullptr, 0));
+    }
+  }
+}
+
+void buildScene(const GltfSource& src, const nlohmann::json& j, const GltfReadOptions& options,
+                parser::Scene& scene) {
+  detail::NodeGraph graph;
+  if (!detail::buildNodeGraph(src, graph)) return;
+  std::string ext;
+  if (auto it = j.find("extensions"); it != j.end()) ext = it->dump();
+  const detail::VrmInfo vrm = detail::readVrmInfo(src, ext);
+  const std::vector<detail::HumanoidGroup> groups = detail::findHumanoids(src, graph, vrm);
+  if (src.diags->hasErrors()) return;
+  detail::BuildContext ctx{src, graph, vrm, options.names, scene, {}, detail::Appearances(src), {}};
+  std::set<int> claimed;
+  for (const detail::HumanoidGroup& g : groups)
+    scene.body.statements.emplace_back(detail::buildHumanoidNode(ctx, g, claimed));
+  addOtherMeshes(ctx, claimed);
+  if (!src.diags->hasErrors()) detail::addAnimations(ctx, groups);
+  if (groups.empty())
+    src.diags->add(parser::Severity::Note, "gltf-no-humanoid", src.file, {},
+                   "no skin and no VRM humanoid: a scene with no humanoid");
+}
+
+}  // namespace
+
+bool isGltf(std::string_view b) {
+  if (isGlb(b)) return true;
+  std::size_t i = b.substr(0, 3) == "\xef\xbb\xbf" ? 3 : 0;
+  while (i < b.size() && std::isspace(static_cast<unsigned char>(b[i]))) ++i;
+  if (i == b.size() || b[i] != '{') return false;
+  return topLevelHasKey(b.substr(i), "asset") && !topLevelHasKey(b.substr(i), "X3D");
+}
+
+parser::ReadResult readGltfFromMemory(std::string_view bytes, const std::string& name,
+                                      const GltfReadOptions& options) {
+  parser::ReadResult r;
+  r.scene.sourcePath = name;
+  GltfSource src;
+  src.file = name;
+  src.diags = &r.diagnostics;
+  std::string_view json;
+  nlohmann::json j;
+  if (!jsonText(bytes, name, json, r.diagnostics) ||
+      !parseJson(json, name, !isGlb(bytes), j, r.diagnostics))
+    return r;
+  if (!isGlb(bytes)) src.locations.emplace(json);
+  if (!checkUris(src, j, options.read.allowOutsideFolder)) return r;
+  tinygltf::Model model;
+  LoadContext ctx{&src, options.read.limits.maxFileBytes};
+  if (!loadModel(bytes, name, ctx, model, r.diagnostics)) return r;
+  src.model = &model;
+  src.imageBytes.resize(model.images.size());
+  src.imageMime.resize(model.images.size());
+  sceneHeader(r.scene, model);
+  buildScene(src, j, options, r.scene);
+  return r;
+}
+
+parser::ReadResult readGltf(const std::string& path, const GltfReadOptions& options) {
+  std::string bytes, error;
+  if (!parser::readFileBytes(path, bytes, options.read.limits.maxFileBytes, error)) {
+    parser::ReadResult r;
+    r.scene.sourcePath = path;
+    r.diagnostics.error("io", path, {}, error);
+    return r;
+  }
+  return readGltfFromMemory(bytes, path, options);
+}
+
+}  // namespace hanim::gltf
