@@ -70,3 +70,12 @@ if(HANIM_NODE)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties("web: x_ite corpus exports" PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 endif()
+
+# glTF / GLB / VRM harness (web/gltf, node's own test runner): the Khronos glTF-Validator and
+# three.js + @pixiv/three-vrm under Node, checked against numbers the tests derive themselves.
+# Needs the packages scripts/setup-web installs; the model tests skip without ../shared.
+if(HANIM_NODE)
+  add_test(NAME "web: gltf harness" COMMAND ${HANIM_NODE} --test web/gltf/test/
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("web: gltf harness" PROPERTIES TIMEOUT 600)
+endif()
