@@ -20,6 +20,12 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-outside-folder", hanim::cli::inputReadOptions().allowOutsideFolder,
                "Let EXTERNPROTO and Inline URLs leave the model's folder (absolute paths, '..', "
                "symlinks out of it); refused by default");
+  app.add_option("--map", hanim::cli::inputOptions().mapFile,
+                 "glTF / VRM input: a table of joint names to H-Anim names, looked up before the "
+                 "built-in ones (`NODE HANIM` lines or a JSON object; see --print-map)");
+  app.add_flag("--print-map", hanim::cli::inputOptions().printMap,
+               "glTF / VRM input: print the joint name table applied (node name, H-Anim name, "
+               "source) to standard output");
   app.fallthrough();
   int exitCode = hanim::cli::kExitOk;
   auto entries = hanim::cli::commandRegistry();

@@ -56,14 +56,15 @@ bool jsonText(std::string_view bytes, const std::string& name, std::string_view&
     return v;
   };
   if (bytes.size() < 20) {
-    diags.error("glb-truncated", name, {}, "GLB file of " + std::to_string(bytes.size()) +
-                                               " bytes: shorter than its 20-byte headers");
+    diags.error(
+        "glb-truncated", name, {},
+        "GLB file of " + std::to_string(bytes.size()) + " bytes: shorter than its 20-byte headers");
     return false;
   }
   const std::uint32_t version = u32(4), length = u32(8), chunk = u32(12), type = u32(16);
   if (version != 2) {
-    diags.error("glb-version", name, {}, "GLB container version " + std::to_string(version) +
-                                             ", not 2");
+    diags.error("glb-version", name, {},
+                "GLB container version " + std::to_string(version) + ", not 2");
     return false;
   }
   if (length > bytes.size() || chunk > bytes.size() - 20 || type != 0x4E4F534A) {
@@ -82,8 +83,13 @@ bool parseJson(std::string_view json, const std::string& name, bool located, nlo
   try {
     out = nlohmann::json::parse(json);
   } catch (const nlohmann::json::parse_error& e) {
-    diags.error("gltf-json", name,
-                located ? parser::sourceLocAt(json, e.byte > 0 ? e.byte - 1 : 0) : parser::SourceLoc{},
+    diags.error(
+        "gltf-json", name,
+        located ? parser::sourceLocAt(json, e.byte > 0 ? e.byte - 1 : 0) : parser::SourceLoc{},
+        std::string("not valid JSON: ") + e.what());
+    return false;
+  } catch (const nlohmann::json::exception& e) {  // a number out of range (1e999: no NaN in JSON)
+    diags.error("gltf-json", name, located ? parser::SourceLoc{1, 1} : parser::SourceLoc{},
                 std::string("not valid JSON: ") + e.what());
     return false;
   }
@@ -168,12 +174,11 @@ bool loadModel(std::string_view bytes, const std::string& name, LoadContext& ctx
   std::string err, warn;
   const std::string dir = std::filesystem::path(name).parent_path().string();
   const bool ok =
-      isGlb(bytes)
-          ? loader.LoadBinaryFromMemory(&model, &err, &warn,
-                                        reinterpret_cast<const unsigned char*>(bytes.data()),
-                                        static_cast<unsigned int>(bytes.size()), dir)
-          : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
-                                       static_cast<unsigned int>(bytes.size()), dir);
+      isGlb(bytes) ? loader.LoadBinaryFromMemory(
+                         &model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                         static_cast<unsigned int>(bytes.size()), dir)
+                   : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
+                                                static_cast<unsigned int>(bytes.size()), dir);
   if (!warn.empty()) diags.warning("gltf-load", name, {}, "TinyGLTF: " + warn);
   if (!ok || !err.empty()) {
     diags.error("gltf-load", name, {}, "not a readable glTF: " + (err.empty() ? "unknown" : err));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -130,6 +131,7 @@ class Checker {
     for (int s : m_.ofJoint) (s >= 0 ? r_.standardJoints : r_.nonStandardJoints)++;
     r_.actualLoa = actualLoa(h_);
     names();
+    gltfNames();
     parents();
     loa();
     listed();
@@ -223,6 +225,28 @@ class Checker {
           break;
       }
     }
+  }
+
+  // Joints read from glTF / VRM carry what their name came from (gltf/read_gltf.h): one note
+  // per humanoid with the count per source (`--print-map` lists them joint by joint).
+  void gltfNames() {
+    std::map<std::string, int> bySource;
+    for (const Joint& j : h_.joints) {
+      const parser::Field* md = j.origin.node ? j.origin.node->field("metadata") : nullptr;
+      if (!md || md->value.nodes.empty() || !md->value.nodes[0]) continue;
+      const parser::Field* name = md->value.nodes[0]->field("name");
+      const parser::Field* value = md->value.nodes[0]->field("value");
+      if (!name || name->value.strings != std::vector<std::string>{"gltf-node"} || !value ||
+          value->value.strings.size() < 2)
+        continue;
+      ++bySource[value->value.strings[1]];
+    }
+    if (bySource.empty()) return;
+    std::string msg;
+    for (const auto& [source, n] : bySource)
+      msg += (msg.empty() ? "" : ", ") + std::to_string(n) +
+             (source == "none" ? " kept their node names" : " named from " + source);
+    add(Severity::Note, "gltf-joint-names", "glTF joints: " + msg, "", h_.origin.loc);
   }
 
   void parents() {

@@ -33,6 +33,9 @@
 //     E skin-without-coord, E skin-index-out-of-range, W skin-weight-missing/-extra/-not-finite,
 //     W skin-binding-count, W skin-weight-sum (weights not summing to 1 for some vertices),
 //     E displacer-index-out-of-range
+//   glTF
+//     N gltf-joint-names      how many joints were named from VRM bones, which name family, or
+//                             kept their node names (gltf/read_gltf.h)
 #pragma once
 
 #include <string>

@@ -59,8 +59,8 @@ Samples resampleCubic(const Samples& s, bool rotation) {
     const Vec4 &p1 = s.values[3 * (k + 1) + 1], &a1 = s.values[3 * (k + 1)];
     for (int i = 0; i < kCubicSamplesPerKey; ++i) {
       const double u = static_cast<double>(i) / kCubicSamplesPerKey, u2 = u * u, u3 = u2 * u;
-      Vec4 v = (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * dt * b0 +
-               (-2 * u3 + 3 * u2) * p1 + (u3 - u2) * dt * a1;
+      Vec4 v = (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * dt * b0 + (-2 * u3 + 3 * u2) * p1 +
+               (u3 - u2) * dt * a1;
       if (rotation && v.norm() > 0) v.normalize();
       out.times.push_back(s.times[k] + u * dt);
       out.values.push_back(v);
@@ -81,7 +81,8 @@ anim::Track channelTrack(const JointRest& r, const std::string& path, const Samp
                          double duration) {
   anim::Track t;
   t.target = anim::ChannelTarget::Joint;
-  t.interpolation = s.interpolation == "STEP" ? anim::Interpolation::Step : anim::Interpolation::Linear;
+  t.interpolation =
+      s.interpolation == "STEP" ? anim::Interpolation::Step : anim::Interpolation::Linear;
   for (double time : s.times) t.keys.push_back(duration > 0 ? time / duration : 0);
   const Eigen::Quaterniond tail = r.rotation.conjugate() * r.parentRotation.conjugate();
   for (const Vec4& v : s.values) {
@@ -146,8 +147,8 @@ std::vector<anim::Clip> animationClips(BuildContext& ctx, int ai,
     if (duration <= 0) duration = s.times.back();
     const int jointIndex = humanoidJointOf(humanoids[gi], ctx.jointNodes[ch.target_node]);
     if (jointIndex < 0) continue;
-    anim::Track t = channelTrack(jointRest(ctx.src, ctx.graph, ch.target_node), ch.target_path, s,
-                                 duration);
+    anim::Track t =
+        channelTrack(jointRest(ctx.src, ctx.graph, ch.target_node), ch.target_path, s, duration);
     t.index = jointIndex;
     t.targetName = humanoids[gi].joints[jointIndex].name;
     clips[gi].tracks.push_back(std::move(t));

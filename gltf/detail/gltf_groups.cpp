@@ -65,8 +65,9 @@ VrmInfo readVrmInfo(const GltfSource& src, std::string_view extensionsJson) {
   const int n = static_cast<int>(src.model->nodes.size());
   for (auto it = out.boneOfNode.begin(); it != out.boneOfNode.end();) {
     if (it->first < 0 || it->first >= n) {
-      src.warning("vrm-bone-node", out.major == 1 ? "/extensions/VRMC_vrm/humanoid/humanBones"
-                                                  : "/extensions/VRM/humanoid/humanBones",
+      src.warning("vrm-bone-node",
+                  out.major == 1 ? "/extensions/VRMC_vrm/humanoid/humanBones"
+                                 : "/extensions/VRM/humanoid/humanBones",
                   "bone '" + it->second + "' names node " + std::to_string(it->first) +
                       ", which does not exist");
       it = out.boneOfNode.erase(it);

@@ -2,6 +2,7 @@
 #include <tiny_gltf.h>
 
 #include <Eigen/SVD>
+#include <array>
 #include <cmath>
 
 #include "gltf/bone_names.h"
@@ -42,7 +43,7 @@ std::vector<double> axisAngle(const Eigen::Quaterniond& q) {
 }
 
 struct JointNames {
-  std::vector<std::string> name;    // the name field: the standard name, else the node's own
+  std::vector<std::string> name;  // the name field: the standard name, else the node's own
   std::vector<BoneNameMatch> match;
 };
 
@@ -70,14 +71,16 @@ JointNames nameJoints(const BuildContext& ctx, const HumanoidGroup& g) {
 NodePtr jointNode(BuildContext& ctx, int node, const std::string& name,
                   const BoneNameMatch& match) {
   NodePtr j = parser::makeNode("HAnimJoint", ctx.defs.make("hanim_" + name));
+  j->loc = ctx.src.locate(pointer("nodes", node));
   parser::setString(*j, "name", name);
   const Eigen::Vector3d c = ctx.graph.world[node].topRightCorner<3, 1>();
   if (!c.isZero(0)) parser::setNumbers(*j, "center", FieldType::SFVec3f, xyz(c));
   NodePtr md = parser::makeNode("MetadataString");
   parser::setString(*md, "name", "gltf-node");
-  parser::setStrings(*md, "value",
-                     {ctx.src.model->nodes[node].name, std::string(boneNameSourceName(match.source)),
-                      match.from, std::to_string(node)});
+  parser::setStrings(
+      *md, "value",
+      {ctx.src.model->nodes[node].name, std::string(boneNameSourceName(match.source)), match.from,
+       std::to_string(node)});
   parser::addChild(*j, "metadata", md);
   return j;
 }
@@ -87,11 +90,20 @@ struct Influences {
   std::vector<std::map<std::uint32_t, double>> byJoint;
 };
 
-void addInfluences(const BuildContext& ctx, const HumanoidGroup& g, int skin, const MeshData& m,
-                   std::uint32_t first, Influences& inf) {
+// glTF weights sum to 1 per vertex; a file whose weights do not is read the way three.js
+// plays it, divided by their sum (H-Anim weights would add to the rest position otherwise).
+// Returns the number of vertices that needed it.
+int addInfluences(const BuildContext& ctx, const HumanoidGroup& g, int skin, const MeshData& m,
+                  std::uint32_t first, Influences& inf) {
   const std::vector<int>& joints = ctx.src.model->skins[skin].joints;
-  for (std::size_t set = 0; set < m.joints.size(); ++set)
-    for (std::size_t v = 0; v < m.positions.size(); ++v)
+  int normalised = 0;
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    double sum = 0;
+    for (std::size_t set = 0; set < m.weights.size(); ++set)
+      for (int k = 0; k < 4; ++k) sum += m.weights[set][4 * v + k];
+    const bool scale = sum > 0 && std::abs(sum - 1) > 2e-3;
+    normalised += scale;
+    for (std::size_t set = 0; set < m.joints.size(); ++set)
       for (int k = 0; k < 4; ++k) {
         const std::uint32_t ji = m.joints[set][4 * v + k];
         const double w = m.weights[set][4 * v + k];
@@ -100,11 +112,13 @@ void addInfluences(const BuildContext& ctx, const HumanoidGroup& g, int skin, co
           ctx.src.error("gltf-joint-range", pointer("skins", skin, "joints"),
                         "a vertex names joint " + std::to_string(ji) + " of a skin with " +
                             std::to_string(joints.size()) + " joints");
-          return;
+          return normalised;
         }
         auto it = g.jointOfNode.find(joints[ji]);
-        if (it != g.jointOfNode.end()) inf.byJoint[it->second][first + v] += w;
+        if (it != g.jointOfNode.end()) inf.byJoint[it->second][first + v] += scale ? w / sum : w;
       }
+  }
+  return normalised;
 }
 
 void fillMissingNormals(MeshData& m) {
@@ -115,12 +129,14 @@ void fillMissingNormals(MeshData& m) {
     const Eigen::Vector3d n = (b - a).cross(c - a);
     for (int k = 0; k < 3; ++k) m.normals[m.triangles[t + k]] += n;
   }
-  for (auto& n : m.normals) n = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitY();
+  for (auto& n : m.normals)
+    n = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitY();
 }
 
 struct SkinParts {
   std::vector<MeshData> meshes;
-  std::vector<int> skinOf;  // per mesh: the glTF skin
+  std::vector<int> skinOf;                 // per mesh: the glTF skin
+  std::vector<std::array<int, 3>> origin;  // per mesh: node, mesh, primitive
 };
 
 SkinParts readSkinMeshes(const BuildContext& ctx, const HumanoidGroup& g) {
@@ -136,6 +152,7 @@ SkinParts readSkinMeshes(const BuildContext& ctx, const HumanoidGroup& g) {
       if (!readPrimitive(ctx.src, n.mesh, p, m)) continue;
       out.meshes.push_back(std::move(m));
       out.skinOf.push_back(n.skin);
+      out.origin.push_back({node, n.mesh, p});
     }
   }
   bool anyNormals = false;
@@ -218,6 +235,18 @@ void setWeights(const Influences& inf, const std::vector<NodePtr>& joints) {
   }
 }
 
+// Where a skin shape's vertices came from, for tools that compare with glTF viewers:
+// node, mesh, primitive, first skinCoord index, vertex count.
+NodePtr primitiveMetadata(const std::array<int, 3>& origin, std::uint32_t first,
+                          const MeshData& m) {
+  NodePtr md = parser::makeNode("MetadataInteger");
+  parser::setString(*md, "name", "gltf-primitive");
+  parser::setNumbers(*md, "value", FieldType::MFInt32,
+                     {double(origin[0]), double(origin[1]), double(origin[2]), double(first),
+                      double(m.positions.size())});
+  return md;
+}
+
 // skinCoord, skinNormal, skin shapes and per-joint weights.
 void buildSkin(BuildContext& ctx, const HumanoidGroup& g, const std::vector<NodePtr>& joints,
                parser::Node& humanoid) {
@@ -229,14 +258,22 @@ void buildSkin(BuildContext& ctx, const HumanoidGroup& g, const std::vector<Node
     normal = parser::makeNode("Normal", ctx.defs.make(humanoid.def + "_skinNormal"));
   std::vector<double> pts, ns;
   Influences inf{std::vector<std::map<std::uint32_t, double>>(g.joints.size())};
+  int normalised = 0;
   for (std::size_t i = 0; i < parts.meshes.size(); ++i) {
     const MeshData& m = parts.meshes[i];
     const auto first = static_cast<std::uint32_t>(pts.size() / 3);
     for (const auto& p : m.positions) pts.insert(pts.end(), {p.x(), p.y(), p.z()});
     for (const auto& n : m.normals) ns.insert(ns.end(), {n.x(), n.y(), n.z()});
-    addInfluences(ctx, g, parts.skinOf[i], m, first, inf);
-    parser::addChild(humanoid, "skin", makeShape(m, ctx.appearances, coord, normal, first));
+    normalised += addInfluences(ctx, g, parts.skinOf[i], m, first, inf);
+    NodePtr shape = makeShape(m, ctx.appearances, coord, normal, first);
+    parser::addChild(*shape, "metadata", primitiveMetadata(parts.origin[i], first, m));
+    parser::addChild(humanoid, "skin", shape);
   }
+  if (normalised > 0)
+    ctx.src.warning("gltf-weights-not-normalised", pointer("skins", g.skins.front()),
+                    std::to_string(normalised) +
+                        " vertices have weights that do not sum to 1; divided by their sum, as "
+                        "glTF viewers play them");
   parser::setNumbers(*coord, "point", FieldType::MFVec3f, std::move(pts));
   if (normal) parser::setNumbers(*normal, "vector", FieldType::MFVec3f, std::move(ns));
   parser::addChild(humanoid, "skinCoord", coord);
@@ -338,7 +375,8 @@ JointRest jointRest(const GltfSource& src, const NodeGraph& g, int node) {
     r.parentRotation = Eigen::Quaterniond(rotationOf(r.parentLinear));
   }
   const tinygltf::Node& n = src.model->nodes[node];
-  if (n.translation.size() == 3) r.translation = {n.translation[0], n.translation[1], n.translation[2]};
+  if (n.translation.size() == 3)
+    r.translation = {n.translation[0], n.translation[1], n.translation[2]};
   if (n.scale.size() == 3) r.scale = {n.scale[0], n.scale[1], n.scale[2]};
   if (n.rotation.size() == 4)
     r.rotation = Eigen::Quaterniond(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
@@ -355,6 +393,8 @@ NodePtr buildHumanoidNode(BuildContext& ctx, const HumanoidGroup& g, std::set<in
                                             : std::string();
   hname = nameToken(hname.empty() ? "humanoid" : hname);
   NodePtr h = parser::makeNode("HAnimHumanoid", ctx.defs.make("hanim_" + hname));
+  h->loc = g.skins.empty() ? ctx.src.locate(pointer("nodes", g.joints.front()))
+                           : ctx.src.locate(pointer("skins", g.skins.front()));
   parser::setString(*h, "name", hname);
   parser::setString(*h, "version", "2.0");
   if (auto info = humanoidInfo(ctx); !info.empty()) parser::setStrings(*h, "info", info);

@@ -81,9 +81,9 @@ bool readPrimitive(const GltfSource& src, int m, int p, MeshData& out) {
   if (auto it = prim.attributes.find("NORMAL"); it != prim.attributes.end()) {
     if (!readVec3s(src, it->second, out.normals)) return false;
     if (out.normals.size() != n) {
-      src.error("gltf-attribute-count", ptr + "/attributes/NORMAL",
-                std::to_string(out.normals.size()) + " normals for " + std::to_string(n) +
-                    " positions");
+      src.error(
+          "gltf-attribute-count", ptr + "/attributes/NORMAL",
+          std::to_string(out.normals.size()) + " normals for " + std::to_string(n) + " positions");
       return false;
     }
   }
@@ -104,9 +104,9 @@ bool readPrimitive(const GltfSource& src, int m, int p, MeshData& out) {
     if (!readAccessorInts(src, prim.indices, 1, idx)) return false;
     for (std::uint32_t i : idx)
       if (i >= n) {
-        src.error("gltf-index-range", ptr + "/indices",
-                  "index " + std::to_string(i) + " is beyond the " + std::to_string(n) +
-                      " vertices");
+        src.error(
+            "gltf-index-range", ptr + "/indices",
+            "index " + std::to_string(i) + " is beyond the " + std::to_string(n) + " vertices");
         return false;
       }
   } else {

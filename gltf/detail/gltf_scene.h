@@ -17,7 +17,7 @@ namespace hanim::gltf::detail {
 
 // The VRM humanoid extension (VRM 0.x `VRM`, 1.0 `VRMC_vrm`), when the file has one.
 struct VrmInfo {
-  int major = -1;                        // 0 or 1; -1 = not a VRM
+  int major = -1;                         // 0 or 1; -1 = not a VRM
   std::map<int, std::string> boneOfNode;  // node index -> VRM bone name
   std::string name, authors, license;
 };
@@ -26,9 +26,9 @@ VrmInfo readVrmInfo(const GltfSource& src, std::string_view extensionsJson);
 // One humanoid: skins that share joints (and the VRM bones that touch them).
 struct HumanoidGroup {
   std::vector<int> skins;
-  std::vector<int> joints;       // node indices, parents before children (document order)
-  std::vector<int> jointParent;  // per joint: index into `joints` of its parent joint, or -1
-  std::map<int, int> jointOfNode;  // node index -> index into `joints`
+  std::vector<int> joints;            // node indices, parents before children (document order)
+  std::vector<int> jointParent;       // per joint: index into `joints` of its parent joint, or -1
+  std::map<int, int> jointOfNode;     // node index -> index into `joints`
   std::vector<int> skinnedMeshNodes;  // nodes whose mesh uses one of `skins`
 };
 std::vector<HumanoidGroup> findHumanoids(const GltfSource& src, const NodeGraph& g,
@@ -38,7 +38,7 @@ std::vector<HumanoidGroup> findHumanoids(const GltfSource& src, const NodeGraph&
 struct MeshData {
   std::vector<Eigen::Vector3d> positions, normals;
   std::vector<Eigen::Vector2d> texCoords;
-  std::vector<std::uint32_t> triangles;  // 3 indices per triangle
+  std::vector<std::uint32_t> triangles;            // 3 indices per triangle
   std::vector<std::vector<std::uint32_t>> joints;  // per set of 4 influences
   std::vector<std::vector<double>> weights;
   int material = -1;
@@ -93,7 +93,7 @@ parser::NodePtr buildHumanoidNode(BuildContext& ctx, const HumanoidGroup& group,
 
 // Rest-pose data of a joint's glTF node, for mapping animation values.
 struct JointRest {
-  Eigen::Matrix3d parentLinear = Eigen::Matrix3d::Identity();  // A_p
+  Eigen::Matrix3d parentLinear = Eigen::Matrix3d::Identity();          // A_p
   Eigen::Quaterniond parentRotation = Eigen::Quaterniond::Identity();  // Q_p
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();        // R_r
   Eigen::Vector3d translation = Eigen::Vector3d::Zero(), scale = Eigen::Vector3d::Ones();

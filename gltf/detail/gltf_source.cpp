@@ -96,9 +96,9 @@ bool viewBytes(const GltfSource& src, int index, std::size_t offset, const unsig
     return false;
   }
   if (offset > bv.byteLength) {
-    src.error("gltf-buffer-range", from, "byteOffset " + std::to_string(offset) +
-                                             " is past the end of buffer view " +
-                                             std::to_string(index));
+    src.error("gltf-buffer-range", from,
+              "byteOffset " + std::to_string(offset) + " is past the end of buffer view " +
+                  std::to_string(index));
     return false;
   }
   data = buf.data() + bv.byteOffset + offset;
@@ -157,9 +157,9 @@ bool readDense(const GltfSource& src, int index, const tinygltf::Accessor& a, co
   const std::size_t stride = bvStride ? bvStride : elem;
   if (a.count > 0 && (a.count - 1) > (size - std::min(size, elem)) / stride) {
     src.error("gltf-accessor-range", ptr + "/count",
-              std::to_string(a.count) + " elements of " + std::to_string(elem) +
-                  " bytes (stride " + std::to_string(stride) + ") do not fit in the " +
-                  std::to_string(size) + " bytes of buffer view " + std::to_string(a.bufferView));
+              std::to_string(a.count) + " elements of " + std::to_string(elem) + " bytes (stride " +
+                  std::to_string(stride) + ") do not fit in the " + std::to_string(size) +
+                  " bytes of buffer view " + std::to_string(a.bufferView));
     return false;
   }
   if (a.count > 0 && size < elem) {
@@ -196,11 +196,12 @@ bool applySparse(const GltfSource& src, int index, const tinygltf::Accessor& a, 
     return false;
   }
   for (std::size_t k = 0; k < n; ++k) {
-    const auto i = static_cast<std::size_t>(component(idx + k * isz, a.sparse.indices.componentType, false));
+    const auto i =
+        static_cast<std::size_t>(component(idx + k * isz, a.sparse.indices.componentType, false));
     if (i >= a.count) {
-      src.error("gltf-accessor-range", ptr + "/indices",
-                "index " + std::to_string(i) + " is beyond the " + std::to_string(a.count) +
-                    " elements");
+      src.error(
+          "gltf-accessor-range", ptr + "/indices",
+          "index " + std::to_string(i) + " is beyond the " + std::to_string(a.count) + " elements");
       return false;
     }
     for (int c = 0; c < l.components; ++c)

@@ -48,17 +48,19 @@ GltfBuilder twoJointFile() {
   d["scene"] = 0;
   d["scenes"] = {{{"nodes", {0, 1}}}};
   d["nodes"] = {{{"mesh", 0}, {"skin", 0}},
-                {{"name", "Root"}, {"translation", {1, 0, 0}}, {"rotation", {0, 0, kS, kS}},
+                {{"name", "Root"},
+                 {"translation", {1, 0, 0}},
+                 {"rotation", {0, 0, kS, kS}},
                  {"children", {2}}},
                 {{"name", "Child"}, {"translation", {0, 1, 0}}}};
-  d["meshes"] = {{{"primitives",
-                   {{{"attributes", {{"POSITION", pos}, {"JOINTS_0", joints}, {"WEIGHTS_0", weights}}},
-                     {"indices", idx}}}}}};
+  d["meshes"] = {
+      {{"primitives",
+        {{{"attributes", {{"POSITION", pos}, {"JOINTS_0", joints}, {"WEIGHTS_0", weights}}},
+          {"indices", idx}}}}}};
   d["skins"] = {{{"joints", {1, 2}}, {"inverseBindMatrices", ibm}}};
   d["animations"] = {
       {{"name", "Swing"},
-       {"samplers",
-        {{{"input", times}, {"output", rots}}, {{"input", times}, {"output", trans}}}},
+       {"samplers", {{{"input", times}, {"output", rots}}, {{"input", times}, {"output", trans}}}},
        {"channels",
         {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "rotation"}}}},
          {{"sampler", 1}, {"target", {{"node", 2}, {"path", "translation"}}}}}}}};
@@ -71,9 +73,7 @@ Eigen::Affine3d rootWorld(double t) {
   const double a = M_PI / 2 + t * M_PI / 2;  // slerp of Rz90 → Rz180
   return Eigen::Translation3d(1, 0, 0) * Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ());
 }
-Eigen::Affine3d childWorld(double t) {
-  return rootWorld(t) * Eigen::Translation3d(0, 1 + t, 0);
-}
+Eigen::Affine3d childWorld(double t) { return rootWorld(t) * Eigen::Translation3d(0, 1 + t, 0); }
 
 struct Loaded {
   hanim::parser::ReadResult read;
@@ -122,8 +122,8 @@ TEST_CASE("a glTF skin becomes an HAnimHumanoid whose poses give glTF's world po
     const Eigen::Affine3d k1 = childWorld(t) * childWorld(0).inverse();
     const std::vector<hanim::Vec3> skinned = hanim::skinnedPoints(bind, g.joints, rest);
     CHECK((skinned[0] - k0 * Eigen::Vector3d(1, 0, 0)).norm() < 1e-6);
-    CHECK((skinned[1] - (0.5 * (k0 * Eigen::Vector3d(0.5, 0, 0)) +
-                         0.5 * (k1 * Eigen::Vector3d(0.5, 0, 0))))
+    CHECK((skinned[1] -
+           (0.5 * (k0 * Eigen::Vector3d(0.5, 0, 0)) + 0.5 * (k1 * Eigen::Vector3d(0.5, 0, 0))))
               .norm() < 1e-6);
     CHECK((skinned[2] - k1 * Eigen::Vector3d(0, 0, 0)).norm() < 1e-6);
   }
@@ -237,7 +237,7 @@ TEST_CASE("buffer URIs that leave the model's folder are refused unless allowed"
   const fs::path p = b.writeGltf(dir, "m");
   fs::create_directories(dir / "in");
   nlohmann::json d = nlohmann::json::parse(std::ifstream(p));
-  d["buffers"][0]["uri"] = "../outside/m.bin";
+  d["buffers"][0]["uri"] = "../m.bin";
   std::ofstream(dir / "in" / "m.gltf") << d.dump();
   auto r = hanim::gltf::readAnyScene((dir / "in" / "m.gltf").string());
   CHECK_FALSE(r.ok());
