@@ -40,11 +40,19 @@ bool readSamples(const GltfSource& src, int anim, const tinygltf::AnimationSampl
       return false;
     }
   out.times = t;
+  double worst = 0;
   for (std::size_t i = 0; i < v.size() / width; ++i) {
     Vec4 x = Vec4::Zero();
     for (int c = 0; c < width; ++c) x[c] = v[i * width + c];
     out.values.push_back(x);
+    if (width == 4 && (per == 1 || i % 3 == 1)) worst = std::max(worst, std::abs(x.norm() - 1));
   }
+  // glTF rotations are unit quaternions; viewers use others as they are (three.js: a matrix
+  // that also scales), hanim normalises them.
+  if (worst > 1e-4)
+    src.warning("gltf-rotation-not-unit", pointer("accessors", s.output),
+                "rotation quaternions are not unit length (off by up to " + std::to_string(worst) +
+                    "); normalised");
   return true;
 }
 
