@@ -1,9 +1,11 @@
 // hanim convert IN OUT: rewrite a scene in another encoding. Lossless, except that an X3D
 // header gets the COMPONENT statements its nodes need and lacks (note "component-added").
+// An OUT named .glb / .gltf / .vrm gets the humanoid as glTF 2.0 / VRM (cli/gltf_output.h).
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "cli/gltf_output.h"
 #include "cli/output_file.h"
 #include "cli/read_input.h"
 #include "hanim/x3d4_export_components.h"
@@ -19,6 +21,8 @@ struct Opts {
 };
 
 int run(const Opts& o) {
+  if (o.to.empty() && isGltfOutputPath(o.out.path))
+    return writeGltfOutput(o.in, o.out, {}, "convert");
   std::optional<parser::Encoding> enc = outputEncoding(o.out.path, o.to, "convert", std::cerr);
   if (!enc) return kExitUnreadable;
   if (!checkOutput(o.out, {o.in}, std::cerr)) return kExitErrors;
@@ -41,12 +45,16 @@ int run(const Opts& o) {
 void addConvertCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand(
-      "convert", "Rewrite a scene as X3D XML, X3D classic or VRML97 (by OUT's extension)");
+      "convert",
+      "Rewrite a scene as X3D XML, X3D classic or VRML97 (by OUT's extension), or its humanoid "
+      "as glTF 2.0 / VRM 1.0 (.glb, .gltf, .vrm)");
   cmd->footer(
       "Lossless, except that an X3D header gets the COMPONENT statements its nodes need and\n"
-      "neither its profile nor a statement provides (a note names each one added).");
+      "neither its profile nor a statement provides (a note names each one added).\n"
+      "A .glb / .gltf / .vrm OUT is `hanim export IN -o OUT` (see `hanim export --help`).");
   cmd->add_option("IN", opts->in, "Input file (- for stdin)")->required();
-  cmd->add_option("OUT", opts->out.path, "Output file (.x3d .x3dv .wrl; - for stdout with --to)")
+  cmd->add_option("OUT", opts->out.path,
+                  "Output file (.x3d .x3dv .wrl; - for stdout with --to; .glb .gltf .vrm)")
       ->required();
   cmd->add_option("--to", opts->to, "Output encoding: x3d, x3dv or wrl");
   addForceFlag(cmd, opts->out);

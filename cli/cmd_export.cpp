@@ -1,11 +1,14 @@
 // hanim export IN -o OUT.x3d [--html [--viewer x_ite|x3dom]] [--force] [--json]: X3D 4.0 for
 // the web viewers (hanim/x3d4_export.h), and with --html a page beside it that plays it in
 // X_ITE (web_page.h) or in X3DOM with our HAnim component (x3dom_page.h).
+// hanim export IN -o OUT.glb|.gltf|.vrm [--vrm0] [--force] [--json]: glTF 2.0 / VRM instead
+// (gltf/write_gltf.h through cli/gltf_output.h).
 #include <filesystem>
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "cli/gltf_output.h"
 #include "cli/output_file.h"
 #include "cli/read_input.h"
 #include "cli/web_page.h"
@@ -22,7 +25,7 @@ namespace fs = std::filesystem;
 struct Opts {
   std::string in, xiteDir, x3domDir, viewer = "x_ite";
   OutputPath out;
-  bool html = false, json = false;
+  bool html = false, json = false, vrm0 = false;
 };
 
 nlohmann::json reportJson(const X3d4ExportReport& r) {
@@ -44,6 +47,19 @@ nlohmann::json reportJson(const X3d4ExportReport& r) {
 }
 
 int run(const Opts& o) {
+  if (isGltfOutputPath(o.out.path)) {
+    if (o.html) {
+      std::cerr << o.out.path
+                << ": error: --html makes a page that plays X3D; a glTF / VRM output has none "
+                   "(drop --html, or export to .x3d for a page)\n";
+      return kExitUnreadable;
+    }
+    return writeGltfOutput(o.in, o.out, {o.vrm0, o.json}, "export");
+  }
+  if (o.vrm0) {
+    std::cerr << o.out.path << ": error: --vrm0 needs a .vrm output\n";
+    return kExitUnreadable;
+  }
   std::optional<parser::Encoding> enc = outputEncoding(o.out.path, "", "export", std::cerr);
   if (!enc) return kExitUnreadable;
   if (*enc == parser::Encoding::Vrml97) {
@@ -107,9 +123,19 @@ void addExportCommand(CLI::App& app, int& exitCode) {
   CLI::App* cmd = app.add_subcommand(
       "export",
       "Write X3D 4.0 for web viewers (X_ITE, X3DOM): HAnim lists filled, profile and "
-      "components from the nodes used, defaults left out; --html adds a page that plays it");
+      "components from the nodes used, defaults left out; --html adds a page that plays it. "
+      "Or glTF 2.0 / VRM by the output's extension (.glb, .gltf, .vrm)");
+  cmd->footer(
+      "glTF outputs (.glb binary; .gltf one JSON file with its buffers and textures embedded as\n"
+      "data: URIs; .vrm VRM 1.0, or VRM 0.x with --vrm0): the first humanoid with its skeleton,\n"
+      "skin (weights summing below 1 keep the rest on an extra static joint), segment, site and\n"
+      "joint geometry, materials, PNG/JPEG textures and every clip as an animation. --json\n"
+      "reports joints, skins, meshes, vertices, animations and warnings.");
   cmd->add_option("IN", opts->in, "Input file (.x3d .x3dv .wrl, gzip too)")->required();
-  addOutputOptions(cmd, opts->out, "Output file (.x3d, or .x3dv for the classic encoding)");
+  addOutputOptions(cmd, opts->out,
+                   "Output file (.x3d, or .x3dv for the classic encoding; .glb, .gltf or .vrm "
+                   "for glTF 2.0 / VRM)");
+  cmd->add_flag("--vrm0", opts->vrm0, "With a .vrm output: VRM 0.x (extension VRM) instead of 1.0");
   cmd->add_flag("--html", opts->html,
                 "Also write OUT.html beside OUT, playing it in X_ITE (X_ITE's files are copied "
                 "into x_ite/ beside the page; works from file:// and from a web server)");
@@ -123,7 +149,9 @@ void addExportCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--x_ite", opts->xiteDir,
                   "X_ITE's dist folder (default: $HANIM_X_ITE_DIR, else the copy scripts/setup "
                   "installed)");
-  cmd->add_flag("--json", opts->json, "Print what was changed, as JSON");
+  cmd->add_flag("--json", opts->json,
+                "Print what was changed (X3D) or written (glTF: joints, meshes, vertices, "
+                "animations, warnings), as JSON");
   cmd->callback([opts, &exitCode] { exitCode = run(*opts); });
 }
 

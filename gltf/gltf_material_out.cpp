@@ -40,7 +40,7 @@ int imageFor(GltfBuilder& b, const parser::Node& texture) {
   for (const std::string& url : readStrings(texture, "url")) {
     parser::LocalUrl local = parser::resolveLocalUrl(b.file, url, b.options.allowOutsideFolder);
     if (local.path.empty()) {
-      why = "'" + url + "' " + local.refusal;
+      why = local.refusal;
       continue;
     }
     if (auto it = b.images.find(local.path); it != b.images.end()) return it->second;
@@ -77,7 +77,9 @@ int textureFor(GltfBuilder& b, const parser::Node& appearance) {
   if (readNode(appearance, "textureTransform"))
     b.warn("gltf-texture-transform", appearance.loc,
            "TextureTransform is not written to glTF: the texture is placed without it");
+  if (auto it = b.textures.find(texture.get()); it != b.textures.end()) return it->second;
   const int image = imageFor(b, *texture);
+  b.textures[texture.get()] = -1;
   if (image < 0) return -1;
   tinygltf::Sampler sampler;
   sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
@@ -91,7 +93,7 @@ int textureFor(GltfBuilder& b, const parser::Node& appearance) {
   t.sampler = static_cast<int>(b.model.samplers.size() - 1);
   t.source = image;
   b.model.textures.push_back(t);
-  return static_cast<int>(b.model.textures.size() - 1);
+  return b.textures[texture.get()] = static_cast<int>(b.model.textures.size() - 1);
 }
 
 void useExtension(GltfBuilder& b, const std::string& name) {

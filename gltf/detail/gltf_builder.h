@@ -68,7 +68,8 @@ struct GltfBuilder {
   std::vector<int> sceneRoots;
   // Materials by (Appearance node, doubleSided).
   std::map<std::pair<const parser::Node*, bool>, int> materials;
-  std::map<std::string, int> images;  // by resolved path
+  std::map<std::string, int> images;            // by resolved path
+  std::map<const parser::Node*, int> textures;  // by ImageTexture node; -1 when not embedded
   std::set<std::string> nodeNames;
   std::vector<ShapeRef> humanoidShapes;  // skin Shapes not on the skinCoord: static, humanoid space
 

@@ -558,3 +558,108 @@ TEST_CASE("A humanoid without the required VRM bones is written with a warning n
   CHECK(d->message.find("spine") != std::string::npos);
   CHECK(d->message.find("head") != std::string::npos);
 }
+
+namespace {
+
+// ---- three.js (web/gltf/three_sample.js) on the written file: an independent player ----
+
+bool haveThree() {
+  return fs::exists(test::sourceDir() / "web/gltf/node_modules/three") &&
+         fs::exists(test::sourceDir() / "web/gltf/three_sample.js") &&
+         std::system("command -v node >/dev/null 2>&1") == 0;
+}
+
+nlohmann::json threeSample(const fs::path& file, const std::string& clip,
+                           const std::vector<double>& times) {
+  std::string list;
+  for (double t : times) list += (list.empty() ? "" : ",") + std::to_string(t);
+  const fs::path log = file.string() + ".three.json";
+  std::string cmd = "node " + (test::sourceDir() / "web/gltf/three_sample.js").string() + " '" +
+                    file.string() + "' --times " + list + " --vertices";
+  if (!clip.empty()) cmd += " --clip '" + clip + "'";
+  cmd += " > '" + log.string() + "' 2>/dev/null";
+  const int status = std::system(cmd.c_str());
+  REQUIRE(status == 0);
+  std::ifstream in(log);
+  return nlohmann::json::parse(in);
+}
+
+// three's joint positions and skinned vertices against hanim at the clip's times. three reads
+// JOINTS_0 / WEIGHTS_0 only, so vertices with more than 4 influences are left out.
+void checkWithThree(const Loaded& in, const std::string& name,
+                    const std::vector<double>& fractions) {
+  if (!haveThree()) {
+    MESSAGE("web/gltf three.js not installed: " << name << " not played in three.js");
+    return;
+  }
+  Result<gltf::GltfOutput> out = gltf::writeGltf(in.scene, in.h, in.clips);
+  REQUIRE(out.ok());
+  const fs::path file = scratch() / (fs::path(name).filename().string() + ".three.glb");
+  std::ofstream(file, std::ios::binary) << out.value.bytes;
+  const Gltf g = parseGlb(out.value.bytes);
+  const anim::Clip* clip = in.clips.empty() ? nullptr : &in.clips[0];
+  std::vector<double> times;
+  for (double f : fractions) times.push_back(clip ? f * clip->timing.cycleInterval : 0.0);
+  const nlohmann::json three = threeSample(file, clip ? clip->name : "", times);
+  const double size = modelSize(in.h);
+  const std::vector<Vec3> rest = skinCoordPoints(in.h);
+  Result<SkinBinding> bound = bindSkin(in.h, static_cast<int>(rest.size()));
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    Pose pose = restPose(in.h);
+    if (clip) anim::sampleClipAtFraction(in.h, *clip, fractions[k], pose);
+    Globals globals;
+    computeGlobals(in.h, pose, globals);
+    const nlohmann::json& at = three["times"][k];
+    double worstJoint = 0, worstVertex = 0;
+    int joints = 0, vertices = 0;
+    for (const nlohmann::json& j : at["joints"]) {
+      if (j["name"].is_null()) continue;
+      const int index = in.h.findJoint(j["name"].get<std::string>());
+      if (index < 0 || g.model.nodes[j["node"].get<int>()].name != jointLabel(in.h, index))
+        continue;
+      const Vec3 p(j["position"][0], j["position"][1], j["position"][2]);
+      worstJoint = std::max(worstJoint, (p - globals.worldCenters[index]).norm());
+      ++joints;
+    }
+    if (at.contains("meshes") && !g.model.skins.empty()) {
+      const std::vector<Vec3> skinned = skinnedPoints(bound.value, globals.joints, rest);
+      std::map<std::array<float, 3>, std::vector<int>> byPosition;
+      for (std::size_t i = 0; i < rest.size(); ++i)
+        byPosition[{static_cast<float>(rest[i].x()), static_cast<float>(rest[i].y()),
+                    static_cast<float>(rest[i].z())}]
+            .push_back(static_cast<int>(i));
+      for (const nlohmann::json& m : at["meshes"]) {
+        const tinygltf::Primitive& p =
+            g.model.meshes[m["mesh"].get<int>()].primitives[m["primitive"].get<int>()];
+        if (!p.attributes.count("JOINTS_0") || p.attributes.count("WEIGHTS_1")) continue;
+        const std::vector<float> pos = accessorData<float>(g.model, p.attributes.at("POSITION"), 3);
+        for (std::size_t v = 0; v < m["positions"].size(); ++v, ++vertices) {
+          const Vec3 x(m["positions"][v][0], m["positions"][v][1], m["positions"][v][2]);
+          double best = 1e300;
+          for (int c : byPosition.at({pos[v * 3], pos[v * 3 + 1], pos[v * 3 + 2]}))
+            best = std::min(best, (x - globals.humanoidToWorld * skinned[c]).norm());
+          worstVertex = std::max(worstVertex, best);
+        }
+      }
+    }
+    INFO(name << " at fraction " << fractions[k] << ": three.js joints " << joints << " worst "
+              << worstJoint << ", vertices " << vertices << " worst " << worstVertex);
+    CHECK(joints > 0);
+    CHECK(worstJoint <= 2e-5 * size);
+    CHECK(worstVertex <= 5e-5 * size);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("three.js plays the written GLB with hanim's joint centres and skin") {
+  checkWithThree(load(test::sourceDir() / "models/skinned_humanoid.x3d"), "skinned_humanoid", {0});
+  checkWithThree(loadText(kPartialWeights, "partial.x3d"), "partial", {0, 0.2, 0.45, 0.5, 0.8});
+  if (!test::haveShared()) return;
+  // three_sample.js reports the joints of skins: skinned humanoids only.
+  for (const char* file :
+       {"hanimutilitykit/JoeHAnimKick1a.x3d", "hanimutilitykit/JoeDemo5JoeSkin5.x3d",
+        "h3dapi/BoxMan.x3d", "hanimskinskeleton/JinComplete.x3d"})
+    if (fs::exists(test::external(file)))
+      checkWithThree(load(test::external(file)), file, {0.1, 0.37, 0.8});
+}
