@@ -19,8 +19,9 @@
 // - Rigid meshes under a joint become that joint's HAnimSegment geometry (positions baked into
 //   rest world coordinates, which are the joint's coordinates); other meshes stay in the scene.
 //   Materials become Material (base colour, emissive, alpha) and ImageTexture (data: URL).
-// - Animations become TimeSensor + interpolator clips (loop TRUE, cycleInterval the longest
-//   sampler input): LINEAR and STEP exactly, CUBICSPLINE resampled (kCubicSamplesPerKey).
+// - Animations become TimeSensor + interpolator clips (cycleInterval the longest sampler input;
+//   the first loops, the others have loop FALSE so that a browser does not play them all at
+//   once): LINEAR and STEP exactly, CUBICSPLINE resampled (kCubicSamplesPerKey).
 // - Joint names: gltf/bone_names.h (VRM bones, the node name's family, --map); each joint
 //   keeps its glTF node name and what the mapping came from in a MetadataString "gltf-node".
 //

@@ -165,7 +165,10 @@ std::vector<anim::Clip> animationClips(BuildContext& ctx, int ai,
     c.name = a.name.empty() ? "animation" + std::to_string(ai) : a.name;
     c.source = "TimeSensor";
     c.timing.cycleInterval = duration > 0 ? duration : 1;
-    c.timing.loop = true;
+    // glTF animations are alternatives, an X3D scene plays every running TimeSensor at once: the
+    // first loops from the start, the others wait (loop FALSE, finished before the file loads)
+    // until a browser's script or sensor starts them; `--clip` samples any of them.
+    c.timing.loop = ai == 0;
   }
   return clips;
 }
