@@ -9,7 +9,8 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 out="${1:?usage: make_corpus.sh OUT_DIR}"
 shared="${HANIM_SHARED_DIR:-$root/../shared}"
 [ -d "$shared" ] || shared=/work/shared
-mkdir -p "$out"/fuzz_classic "$out"/fuzz_xml "$out"/fuzz_bvh "$out"/fuzz_roundtrip "$out"/fuzz_keys
+mkdir -p "$out"/fuzz_classic "$out"/fuzz_xml "$out"/fuzz_bvh "$out"/fuzz_roundtrip "$out"/fuzz_keys \
+  "$out"/fuzz_gltf
 tmp="$(mktemp)"
 trap 'rm -f "$tmp"' EXIT
 
@@ -52,14 +53,20 @@ done < <(find "$root/models" "$shared/models/external" "$shared/conformance" \
 while IFS= read -r -d '' f; do
   add "$f" fuzz_keys
 done < <(find "$root/models" "$root/fuzz/seeds/fuzz_keys" -type f -name '*.json' -print0 2>/dev/null)
+# glTF / GLB / VRM: the glTF corpus and fuzz/seeds/fuzz_gltf.
+while IFS= read -r -d '' f; do
+  add "$f" fuzz_gltf
+done < <(find "$shared/models/external-gltf" "$root/fuzz/seeds/fuzz_gltf" -type f \
+              \( -name '*.gltf' -o -name '*.glb' -o -name '*.vrm' -o -name '*.vrma' \) -print0 \
+              2>/dev/null)
 # Earlier crash inputs go back to their own target, whatever they look like.
-for t in fuzz_classic fuzz_xml fuzz_bvh fuzz_roundtrip fuzz_keys; do
+for t in fuzz_classic fuzz_xml fuzz_bvh fuzz_roundtrip fuzz_keys fuzz_gltf; do
   if [ -d "$root/fuzz/regressions/$t" ]; then
     while IFS= read -r -d '' f; do add "$f" "$t"; done \
       < <(find "$root/fuzz/regressions/$t" -type f ! -name '*.md' -print0)
   fi
 done
-for t in fuzz_classic fuzz_xml fuzz_bvh fuzz_roundtrip fuzz_keys; do
+for t in fuzz_classic fuzz_xml fuzz_bvh fuzz_roundtrip fuzz_keys fuzz_gltf; do
   echo "$t: $(find "$out/$t" -type f | wc -l) seeds"
 done
 echo "($added new)"
