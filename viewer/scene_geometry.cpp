@@ -17,12 +17,15 @@
 #include <Inventor/VRMLnodes/SoVRMLSphere.h>
 #include <Inventor/VRMLnodes/SoVRMLTextureCoordinate.h>
 #include <Inventor/VRMLnodes/SoVRMLTransform.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <numbers>
 
+#include "gltf/data_url.h"
 #include "hanim/humanoid.h"
 #include "viewer/jpeg_file.h"
 
@@ -228,7 +231,45 @@ SoNode* convertGeometry(const parser::NodePtr& n, GeometryConversion& conversion
   return nullptr;
 }
 
-// A local PNG or JPEG file for the first url that names one, relative to the scene's folder.
+// A PixelTexture from a PNG or JPEG file; nullptr when it cannot be read.
+SoNode* fileTexture(const parser::NodePtr& n, const std::string& path,
+                    GeometryConversion& conversion) {
+  std::string error;
+  const Image image = readTextureImage(path, &error);
+  if (image.empty()) return nullptr;  // GIF and others need simage, not installed
+  auto* texture = keep(new SoVRMLPixelTexture, conversion, n.get());
+  std::vector<unsigned char> bottomUp(image.pixels.size());
+  const std::size_t row = static_cast<std::size_t>(image.width) * image.channels;
+  for (int y = 0; y < image.height; ++y)  // SFImage starts at the bottom row
+    std::memcpy(bottomUp.data() + y * row, image.at(0, image.height - 1 - y), row);
+  texture->image.setValue(
+      SbVec2s(static_cast<short>(image.width), static_cast<short>(image.height)), image.channels,
+      bottomUp.data());
+  setBool(texture->repeatS, *n, "repeatS");
+  setBool(texture->repeatT, *n, "repeatT");
+  ++conversion.texturesLoaded;
+  return texture;
+}
+
+// A data: URL image (glTF textures arrive so): the decoders read files, so the bytes pass
+// through a private temporary file.
+SoNode* dataUrlTexture(const parser::NodePtr& n, const std::string& url,
+                       GeometryConversion& conversion) {
+  std::string media, bytes;
+  if (!gltf::decodeDataUrl(url, media, bytes) || bytes.empty()) return nullptr;
+  std::string path = (std::filesystem::temp_directory_path() / "hanim_texture_XXXXXX").string();
+  const int fd = ::mkstemp(path.data());
+  if (fd < 0) return nullptr;
+  const bool written =
+      ::write(fd, bytes.data(), bytes.size()) == static_cast<ssize_t>(bytes.size());
+  ::close(fd);
+  SoNode* t = written ? fileTexture(n, path, conversion) : nullptr;
+  std::remove(path.c_str());
+  return t;
+}
+
+// The first url that names a PNG or JPEG: a data: URL, or a local file relative to the scene's
+// folder.
 SoNode* convertTexture(const parser::NodePtr& n, GeometryConversion& conversion) {
   if (auto it = conversion.converted.find(n.get()); it != conversion.converted.end())
     return it->second;
@@ -238,26 +279,17 @@ SoNode* convertTexture(const parser::NodePtr& n, GeometryConversion& conversion)
     for (std::string url : urls->strings) {
       if (first.empty()) first = url;
       if (url.rfind("http:", 0) == 0 || url.rfind("https:", 0) == 0) continue;
+      if (gltf::isDataUrl(url)) {
+        first = gltf::describeUrl(url);
+        if (SoNode* t = dataUrlTexture(n, url, conversion)) return t;
+        continue;
+      }
       if (url.rfind("file://", 0) == 0) url = url.substr(7);
       std::filesystem::path path(url);
       if (path.is_relative()) path = std::filesystem::path(conversion.baseDirectory) / path;
       std::error_code ec;
       if (!std::filesystem::is_regular_file(path, ec)) continue;
-      std::string error;
-      const Image image = readTextureImage(path.string(), &error);
-      if (image.empty()) continue;  // GIF and others need simage, not installed
-      auto* texture = keep(new SoVRMLPixelTexture, conversion, n.get());
-      std::vector<unsigned char> bottomUp(image.pixels.size());
-      const std::size_t row = static_cast<std::size_t>(image.width) * image.channels;
-      for (int y = 0; y < image.height; ++y)  // SFImage starts at the bottom row
-        std::memcpy(bottomUp.data() + y * row, image.at(0, image.height - 1 - y), row);
-      texture->image.setValue(
-          SbVec2s(static_cast<short>(image.width), static_cast<short>(image.height)),
-          image.channels, bottomUp.data());
-      setBool(texture->repeatS, *n, "repeatS");
-      setBool(texture->repeatT, *n, "repeatT");
-      ++conversion.texturesLoaded;
-      return texture;
+      if (SoNode* t = fileTexture(n, path.string(), conversion)) return t;
     }
   if (first.empty()) first = "(no url)";
   if (std::find(conversion.missingTextures.begin(), conversion.missingTextures.end(), first) ==

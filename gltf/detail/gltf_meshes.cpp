@@ -2,12 +2,9 @@
 #include <tiny_gltf.h>
 
 #include "anim/clip_write.h"
+#include "gltf/data_url.h"
 #include "gltf/detail/gltf_scene.h"
 #include "parser/scene_build.h"
-
-namespace tinygltf {
-std::string base64_encode(unsigned char const* bytes, unsigned int len);  // in libtinygltf
-}
 
 namespace hanim::gltf::detail {
 
@@ -129,10 +126,7 @@ std::string imageDataUrl(const GltfSource& src, int image) {
   if (image < 0 || static_cast<std::size_t>(image) >= src.imageBytes.size() ||
       src.imageBytes[image].empty())
     return {};
-  const std::string& b = src.imageBytes[image];
-  return "data:" + src.imageMime[image] + ";base64," +
-         tinygltf::base64_encode(reinterpret_cast<const unsigned char*>(b.data()),
-                                 static_cast<unsigned int>(b.size()));
+  return encodeDataUrl(src.imageMime[image], src.imageBytes[image]);
 }
 
 NodePtr makeTexture(const GltfSource& src, int textureIndex) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "gltf/data_url.h"
 #include "tests/support/run_command.h"
 #include "tests/support/xvfb.h"
 #include "tests/viewer/headless.h"
@@ -181,6 +182,16 @@ TEST_CASE("corpus: JinLOA1's texture atlas (images/Jin.png) is loaded") {
   REQUIRE(foreground > 1000);
   INFO(coloured, " of ", foreground, " figure pixels are coloured");
   CHECK(coloured > foreground / 10);
+}
+
+TEST_CASE("a data: URL texture (as glTF files carry them) is decoded and drawn") {
+  test::initHeadless();
+  const auto dir = textureDir();
+  REQUIRE(writePng(quadrants(), (dir / "quad.png").string()).empty());
+  std::ifstream in(dir / "quad.png", std::ios::binary);
+  const std::string png((std::istreambuf_iterator<char>(in)), {});
+  writeQuadModel(dir / "quad_data_url.x3d", hanim::gltf::encodeDataUrl("image/png", png));
+  checkQuadrants(dir / "quad_data_url.x3d", 40);
 }
 
 }  // namespace hanim::viewer
