@@ -51,3 +51,9 @@ add_executable(motion_edit motion_edit.cpp)
 target_link_libraries(motion_edit PRIVATE hanim::core benchmark::benchmark)
 target_include_directories(motion_edit PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(motion_edit PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# bench/read_gltf: our glTF / GLB / VRM reader against TinyGLTF's own load of the same bytes.
+add_executable(read_gltf read_gltf.cpp bench_json.cpp)
+target_link_libraries(read_gltf PRIVATE hanim::core benchmark::benchmark TinyGLTF::TinyGLTF)
+target_include_directories(read_gltf PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(read_gltf PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
