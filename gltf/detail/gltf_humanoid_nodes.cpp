@@ -58,7 +58,10 @@ JointNames nameJoints(const BuildContext& ctx, const HumanoidGroup& g) {
   out.match = mapSkeletonNames(names, g.jointParent, vrmBones, ctx.vrm.major, ctx.userNames);
   std::set<std::string> used;
   for (std::size_t i = 0; i < g.joints.size(); ++i) {
-    std::string n = out.match[i].standard;
+    // A name already in the H-Anim vocabulary (2019, 1.1, prefixed, the course's French names)
+    // is kept as written, as an X3D file would have it; others get the standard name.
+    std::string n = out.match[i].source == BoneNameSource::HAnim ? nameToken(names[i])
+                                                                 : out.match[i].standard;
     if (n.empty()) n = nameToken(names[i]);
     if (n.empty()) n = "node" + std::to_string(g.joints[i]);
     if (used.count(n)) n += "_node" + std::to_string(g.joints[i]);
