@@ -36,20 +36,19 @@ std::string imageMime(const std::string& bytes) {
 
 // The image of an ImageTexture: the first url that is a local PNG / JPEG file.
 int imageFor(GltfBuilder& b, const parser::Node& texture) {
-  std::string why = "no url";
+  std::string why;
   for (const std::string& url : readStrings(texture, "url")) {
     parser::LocalUrl local = parser::resolveLocalUrl(b.file, url, b.options.allowOutsideFolder);
     if (local.path.empty()) {
-      why = local.refusal;
+      why += (why.empty() ? "" : "; ") + local.refusal;
       continue;
     }
     if (auto it = b.images.find(local.path); it != b.images.end()) return it->second;
     std::ifstream in(local.path, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const std::string mime = imageMime(bytes);
-    if (!in.good() && !in.eof()) why = "'" + url + "' cannot be read";
     if (mime.empty()) {
-      why = "'" + url + "' is not a PNG or JPEG file here";
+      why += (why.empty() ? "'" : "; '") + url + "' is not a PNG or JPEG file here";
       continue;
     }
     tinygltf::Image image;
@@ -62,7 +61,8 @@ int imageFor(GltfBuilder& b, const parser::Node& texture) {
     return index;
   }
   b.warn("gltf-texture-missing", texture.loc,
-         "ImageTexture not embedded (" + why + "): the material is written without it");
+         "ImageTexture not embedded (" + (why.empty() ? std::string("no url") : why) +
+             "): the material is written without it");
   return -1;
 }
 

@@ -87,10 +87,22 @@ bool shapePart(GltfBuilder& b, const parser::Node& shape, MeshPart& part,
   if (!geometry) return false;
   std::string why;
   if (triangulateGeometry(*geometry, part, why, points)) return true;
-  b.warn("gltf-geometry-skipped", geometry->loc,
-         geometry->type + (geometry->def.empty() ? "" : " '" + geometry->def + "'") +
-             " not written to glTF: " + why);
+  // One warning per geometry type and reason, at its first node, with the count.
+  auto [it, fresh] = b.skippedGeometry.try_emplace(geometry->type + ": " + why);
+  if (fresh) it->second.loc = geometry->loc;
+  ++it->second.count;
   return false;
+}
+
+void warnSkippedGeometry(GltfBuilder& b) {
+  for (const auto& [what, skipped] : b.skippedGeometry) {
+    const std::string type = what.substr(0, what.find(':'));
+    b.warn("gltf-geometry-skipped", skipped.loc,
+           type + " not written to glTF (" + what.substr(what.find(':') + 2) + ")" +
+               (skipped.count > 1
+                    ? ": " + std::to_string(skipped.count) + " such nodes, the first here"
+                    : ""));
+  }
 }
 
 tinygltf::Primitive& addPrimitive(GltfBuilder& b, tinygltf::Mesh& mesh, const MeshPart& part,

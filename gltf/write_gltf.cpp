@@ -184,6 +184,7 @@ Result<GltfOutput> writeGltf(const parser::Scene& scene, const Humanoid& h,
   detail::writeSkeleton(b);
   detail::writeSkin(b);
   detail::writeRigidMeshes(b);
+  detail::warnSkippedGeometry(b);
   if (options.animations) detail::writeAnimations(b, clips);
   if (options.vrm != VrmVersion::None) detail::writeVrm(b);
   tinygltf::Scene s;

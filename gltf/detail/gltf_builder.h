@@ -71,6 +71,11 @@ struct GltfBuilder {
   std::map<std::string, int> images;            // by resolved path
   std::map<const parser::Node*, int> textures;  // by ImageTexture node; -1 when not embedded
   std::set<std::string> nodeNames;
+  struct Skipped {
+    parser::SourceLoc loc;  // of the first node
+    int count = 0;
+  };
+  std::map<std::string, Skipped> skippedGeometry;  // by "type: reason"
   std::vector<ShapeRef> humanoidShapes;  // skin Shapes not on the skinCoord: static, humanoid space
 
   GltfBuilder();
@@ -106,6 +111,9 @@ tinygltf::Primitive& addPrimitive(GltfBuilder& b, tinygltf::Mesh& mesh, const Me
 // cannot be written. `points` replaces the Coordinate's points (the skin).
 bool shapePart(GltfBuilder& b, const parser::Node& shape, MeshPart& part,
                const std::vector<Vec3>* points = nullptr);
+
+// The "gltf-geometry-skipped" warnings, one per geometry type and reason.
+void warnSkippedGeometry(GltfBuilder& b);
 
 // Steps, in the order write_gltf.cpp runs them.
 void writeSkeleton(GltfBuilder& b);     // gltf_skeleton_out.cpp
