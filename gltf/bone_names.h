@@ -54,7 +54,7 @@ BoneNameMatch matchBoneName(std::string_view nodeName);
 // already used gets none (the first in `names` order wins, VRM and user matches before names).
 std::vector<BoneNameMatch> mapSkeletonNames(const std::vector<std::string>& names,
                                             const std::vector<int>& parents,
-                                            const std::vector<std::string>& vrmBones,
-                                            int vrmMajor, const anim::BvhNameMap* user);
+                                            const std::vector<std::string>& vrmBones, int vrmMajor,
+                                            const anim::BvhNameMap* user);
 
 }  // namespace hanim::gltf

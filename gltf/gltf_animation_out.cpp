@@ -197,6 +197,12 @@ void writeClip(GltfBuilder& b, const anim::Clip& clip) {
     c.sampler = static_cast<int>(used.size() - 1);
   }
   a.samplers = std::move(used);
+  // glTF has no clip timing; hanim's reader takes the TimeSensor's fields back from extras.
+  tinygltf::Value::Object hanimExtras{{"loop", tinygltf::Value(clip.timing.loop)},
+                                      {"startTime", tinygltf::Value(clip.timing.startTime)},
+                                      {"stopTime", tinygltf::Value(clip.timing.stopTime)},
+                                      {"enabled", tinygltf::Value(clip.timing.enabled)}};
+  a.extras = tinygltf::Value(tinygltf::Value::Object{{"hanim", tinygltf::Value(hanimExtras)}});
   b.model.animations.push_back(std::move(a));
 }
 

@@ -157,13 +157,29 @@ std::vector<ShapeRef> skinShapes(GltfBuilder& b) {
   return skinned;
 }
 
+// A humanoid without a skinned mesh still gets a skin listing its joints: glTF tools (Blender,
+// three.js, hanim's reader) take a skin as what makes nodes a skeleton.
+void writeSkeletonSkin(GltfBuilder& b) {
+  const Humanoid& h = *b.humanoid;
+  if (h.jointList.empty()) return;
+  Result<SkinBinding> bound = bindSkin(h, 0, b.file);  // bindings only, no vertices
+  if (static_cast<int>(bound.value.bindings.size()) != h.jointCount())
+    bound.value.bindings.assign(h.jointCount(), Affine::Identity());
+  tinygltf::Skin skin;
+  skin.name = b.model.nodes[b.humanoidNode].name + "_skeleton";
+  for (int j : h.jointList) skin.joints.push_back(b.jointNodes[j]);
+  skin.inverseBindMatrices = inverseBindMatrices(b, bound.value, false);
+  skin.skeleton = b.humanoidNode;
+  b.model.skins.push_back(std::move(skin));
+}
+
 }  // namespace
 
 void writeSkin(GltfBuilder& b) {
   const Humanoid& h = *b.humanoid;
   std::vector<ShapeRef> shapes = skinShapes(b);
   const std::vector<Vec3> points = skinCoordPoints(h);
-  if (shapes.empty() || points.empty()) return;
+  if (shapes.empty() || points.empty()) return writeSkeletonSkin(b);
   Result<SkinBinding> bound = bindSkin(h, static_cast<int>(points.size()), b.file);
   b.diagnostics.append(bound.diagnostics);
   if (!bound.ok()) return;
@@ -184,7 +200,7 @@ void writeSkin(GltfBuilder& b) {
     tinygltf::Primitive& p = addPrimitive(b, mesh, part, materialFor(b, *shape.shape));
     addWeights(b, p, part, weights);
   }
-  if (mesh.primitives.empty()) return;
+  if (mesh.primitives.empty()) return writeSkeletonSkin(b);
   if (remainderSlot >= 0) {
     tinygltf::Node rest;
     rest.name = uniqueNodeName(b, b.model.nodes[b.humanoidNode].name + "_skin_rest");

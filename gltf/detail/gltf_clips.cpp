@@ -2,6 +2,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "anim/clip.h"
 #include "anim/clip_write.h"
@@ -118,6 +119,19 @@ double animationDuration(const GltfSource& src, const tinygltf::Animation& a) {
   return d;
 }
 
+// hanim's writer keeps the TimeSensor's fields in extras.hanim (loop, startTime, stopTime,
+// enabled), so a clip comes back with the timing it left with.
+void readTimingExtras(const tinygltf::Value& extras, anim::ClipTiming& timing) {
+  const tinygltf::Value& hx = extras.Get("hanim");
+  if (!hx.IsObject()) return;
+  if (hx.Get("loop").IsBool()) timing.loop = hx.Get("loop").Get<bool>();
+  if (hx.Get("enabled").IsBool()) timing.enabled = hx.Get("enabled").Get<bool>();
+  for (auto [key, field] :
+       {std::pair{"startTime", &timing.startTime}, std::pair{"stopTime", &timing.stopTime}})
+    if (hx.Get(key).IsNumber() && std::isfinite(hx.Get(key).GetNumberAsDouble()))
+      *field = hx.Get(key).GetNumberAsDouble();
+}
+
 int humanoidJointOf(const Humanoid& h, const parser::NodePtr& node) {
   for (int k = 0; k < h.jointCount(); ++k)
     if (h.joints[k].origin.node == node) return k;
@@ -169,6 +183,7 @@ std::vector<anim::Clip> animationClips(BuildContext& ctx, int ai,
     // first loops from the start, the others wait (loop FALSE, finished before the file loads)
     // until a browser's script or sensor starts them; `--clip` samples any of them.
     c.timing.loop = ai == 0;
+    readTimingExtras(a.extras, c.timing);
   }
   return clips;
 }

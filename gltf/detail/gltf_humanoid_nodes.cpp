@@ -26,12 +26,11 @@ Eigen::Matrix3d rotationOf(const Eigen::Matrix3d& a) {
   return u * svd.matrixV().transpose();
 }
 
-// A name the X3D `name` field keeps in every encoding: blanks and quotes become `_`.
+// A node name as an X3D name: kept as written (course names have blanks: "VERTEBRE 1"), control
+// characters replaced by `_`.
 std::string nameToken(std::string s) {
   for (char& c : s)
-    if (c == ' ' || c == '\t' || c == '"' || c == '\'' || c == ',' || c == '\\' || c == '<' ||
-        c == '>' || c == '&')
-      c = '_';
+    if (static_cast<unsigned char>(c) < 0x20) c = '_';
   return s;
 }
 
@@ -60,8 +59,8 @@ JointNames nameJoints(const BuildContext& ctx, const HumanoidGroup& g) {
   for (std::size_t i = 0; i < g.joints.size(); ++i) {
     // A name already in the H-Anim vocabulary (2019, 1.1, prefixed, the course's French names)
     // is kept as written, as an X3D file would have it; others get the standard name.
-    std::string n = out.match[i].source == BoneNameSource::HAnim ? nameToken(names[i])
-                                                                 : out.match[i].standard;
+    std::string n =
+        out.match[i].source == BoneNameSource::HAnim ? nameToken(names[i]) : out.match[i].standard;
     if (n.empty()) n = nameToken(names[i]);
     if (n.empty()) n = "node" + std::to_string(g.joints[i]);
     if (used.count(n)) n += "_node" + std::to_string(g.joints[i]);

@@ -52,12 +52,19 @@ double angleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return Eigen::AngleAxisd(Eigen::Quaterniond(a.transpose() * b).normalized()).angle();
 }
 
-// Joint centres and global rotations of `a` and `b`, matched by joint name, at the clip's times.
+// Joint centres and joint motions of `a` and `b`, matched by joint name, at the clip's times.
+// glTF is read into H-Anim's rest frames (gltf/read_gltf.h: every joint's rest rotation is the
+// identity), so a file whose joints have rest rotations comes back with each joint frame turned
+// by a constant: what a clip does, the rotation G(t)·G(rest)⁻¹, is compared; the absolute joint
+// rotations too when `a`'s rest frames are H-Anim's.
 void compareHumanoids(const Model& a, const Model& b) {
   std::map<std::string, int> inB;
   for (int k = 0; k < b.h.jointCount(); ++k) inB[b.h.joints[k].name] = k;
   REQUIRE(b.h.jointCount() == a.h.jointCount());
   REQUIRE(b.clips.size() == a.clips.size());
+  const hanim::Globals ra = globalsAt(a, nullptr, 0), rb = globalsAt(b, nullptr, 0);
+  bool restFrames = true;
+  for (const auto& m : ra.world) restFrames &= m.linear().isApprox(ra.world[0].linear(), 1e-12);
   for (std::size_t c = 0; c <= a.clips.size(); ++c) {
     const hanim::anim::Clip* ca = c < a.clips.size() ? &a.clips[c] : nullptr;
     const hanim::anim::Clip* cb = c < b.clips.size() ? &b.clips[c] : nullptr;
@@ -65,15 +72,28 @@ void compareHumanoids(const Model& a, const Model& b) {
       const double t = ca ? f * ca->duration() : 0;
       CAPTURE(t);
       const hanim::Globals ga = globalsAt(a, ca, t), gb = globalsAt(b, cb, t);
-      double pos = 0, rot = 0;
+      // glTF stores float32: each stored rotation is within about 1.2e-7 rad, and a joint's
+      // world rotation composes one per joint above it.
+      double pos = 0, motion = 0, absolute = 0, tolerance = 0;
       for (int k = 0; k < a.h.jointCount(); ++k) {
         auto it = inB.find(a.h.joints[k].name);
         REQUIRE_MESSAGE(it != inB.end(), a.h.joints[k].name);
-        pos = std::max(pos, (ga.worldCenters[k] - gb.worldCenters[it->second]).norm());
-        rot = std::max(rot, angleBetween(ga.world[k].linear(), gb.world[it->second].linear()));
+        const int kb = it->second;
+        pos = std::max(pos, (ga.worldCenters[k] - gb.worldCenters[kb]).norm());
+        const Eigen::Matrix3d ma = ga.world[k].linear() * ra.world[k].linear().inverse();
+        const Eigen::Matrix3d mb = gb.world[kb].linear() * rb.world[kb].linear().inverse();
+        int depth = 0;
+        for (int p = k; p >= 0; p = a.h.parents[p]) ++depth;
+        const double allowed = 1e-6 + 1.2e-7 * depth;
+        motion = std::max(motion, angleBetween(ma, mb) / allowed);
+        absolute =
+            std::max(absolute, angleBetween(ga.world[k].linear(), gb.world[kb].linear()) / allowed);
+        tolerance = std::max(tolerance, allowed);
       }
       CHECK(pos <= 1e-6);
-      CHECK(rot <= 1e-6);
+      INFO("rotations as a share of 1e-6 + 1.2e-7 × depth rad (at most " << tolerance << ")");
+      CHECK(motion <= 1);
+      if (restFrames) CHECK(absolute <= 1);
     }
     if (!ca) break;
   }
@@ -138,7 +158,8 @@ TEST_CASE("glTF → X3D → glTF keeps skinned vertices to 1e-4 × the figure's 
     const Model gltf = fromRead(hanim::gltf::readAnyScene((dir / name).string()));
     REQUIRE(gltf.read.ok());
     hanim::parser::Diagnostics wd;
-    const std::string xml = hanim::parser::writeScene(gltf.read.scene, hanim::parser::Encoding::Xml, wd);
+    const std::string xml =
+        hanim::parser::writeScene(gltf.read.scene, hanim::parser::Encoding::Xml, wd);
     const Model x3d = fromRead(hanim::parser::readSceneFromMemory(xml, "round.x3d"));
     REQUIRE(x3d.read.ok());
     const Model back = throughGltf(x3d, std::string(name) + ".glb");

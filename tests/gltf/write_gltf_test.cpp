@@ -212,6 +212,12 @@ void checkJointCentres(const Gltf& g, const std::vector<NodeTrs>& trs, const Hum
   CHECK(worst <= tolerance);
 }
 
+bool hasSkinnedMesh(const tinygltf::Model& m) {
+  for (const tinygltf::Node& n : m.nodes)
+    if (n.skin >= 0 && n.mesh >= 0) return true;
+  return false;
+}
+
 // The skin: glTF's Σ w · W · IBM · v against hanim's skinned points (world space), vertex by
 // vertex, the vertex matched to the skinCoord points with the same float position.
 void checkSkin(const Gltf& g, const std::vector<NodeTrs>& trs, const Humanoid& h,
@@ -349,7 +355,11 @@ void checkWritten(const Loaded& in, const std::string& name, int clipsToSample =
   Globals globals;
   computeGlobals(in.h, pose, globals);
   checkJointCentres(g, restTrs(g.model), in.h, globals, 1e-9 * size);
-  const bool skinned = !g.model.skins.empty();
+  // Every humanoid has a skin (it is what makes nodes a skeleton in glTF); one with no skin
+  // mesh lists all its joints in a skin of its own.
+  REQUIRE(g.model.skins.size() == 1);
+  CHECK(g.model.skins[0].joints.size() >= in.h.jointList.size());
+  const bool skinned = hasSkinnedMesh(g.model);
   if (skinned) checkSkin(g, restTrs(g.model), in.h, globals, 2e-6 * size);
   for (int c = 0; c < std::min<int>(clipsToSample, static_cast<int>(in.clips.size())); ++c) {
     const anim::Clip& clip = in.clips[c];
@@ -621,7 +631,7 @@ void checkWithThree(const Loaded& in, const std::string& name,
       worstJoint = std::max(worstJoint, (p - globals.worldCenters[index]).norm());
       ++joints;
     }
-    if (at.contains("meshes") && !g.model.skins.empty()) {
+    if (at.contains("meshes") && hasSkinnedMesh(g.model)) {
       const std::vector<Vec3> skinned = skinnedPoints(bound.value, globals.joints, rest);
       std::map<std::array<float, 3>, std::vector<int>> byPosition;
       for (std::size_t i = 0; i < rest.size(); ++i)
