@@ -10,7 +10,8 @@ parser::ReadResult readAnySceneFromMemory(std::string_view bytes, const std::str
   return parser::readSceneFromMemory(bytes, name, options.read);
 }
 
-parser::ReadResult readAnyScene(const std::string& path, const GltfReadOptions& options) {
+parser::ReadResult readFileWith(const std::string& path, const GltfReadOptions& options,
+                                FromMemory fromMemory) {
   std::string bytes, error;
   if (!parser::readFileBytes(path, bytes, options.read.limits.maxFileBytes, error)) {
     parser::ReadResult r;
@@ -18,7 +19,11 @@ parser::ReadResult readAnyScene(const std::string& path, const GltfReadOptions& 
     r.diagnostics.error("io", path, {}, error);
     return r;
   }
-  return readAnySceneFromMemory(bytes, path, options);
+  return fromMemory(bytes, path, options);
+}
+
+parser::ReadResult readAnyScene(const std::string& path, const GltfReadOptions& options) {
+  return readFileWith(path, options, &readAnySceneFromMemory);
 }
 
 }  // namespace hanim::gltf

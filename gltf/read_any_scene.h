@@ -14,4 +14,11 @@ parser::ReadResult readAnySceneFromMemory(std::string_view bytes, const std::str
                                           const GltfReadOptions& options = {});
 parser::ReadResult readAnyScene(const std::string& path, const GltfReadOptions& options = {});
 
+// Reads the file at `path` ("-" = standard input) and hands its bytes to `fromMemory`; an "io"
+// error when it cannot be read.
+using FromMemory = parser::ReadResult (*)(std::string_view, const std::string&,
+                                          const GltfReadOptions&);
+parser::ReadResult readFileWith(const std::string& path, const GltfReadOptions& options,
+                                FromMemory fromMemory);
+
 }  // namespace hanim::gltf

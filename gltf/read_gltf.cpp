@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gltf/detail/gltf_scene.h"
+#include "gltf/read_any_scene.h"
 #include "parser/file_bytes.h"
 #include "parser/local_url.h"
 #include "parser/scene_build.h"
@@ -271,14 +272,7 @@ parser::ReadResult readGltfFromMemory(std::string_view bytes, const std::string&
 }
 
 parser::ReadResult readGltf(const std::string& path, const GltfReadOptions& options) {
-  std::string bytes, error;
-  if (!parser::readFileBytes(path, bytes, options.read.limits.maxFileBytes, error)) {
-    parser::ReadResult r;
-    r.scene.sourcePath = path;
-    r.diagnostics.error("io", path, {}, error);
-    return r;
-  }
-  return readGltfFromMemory(bytes, path, options);
+  return readFileWith(path, options, &readGltfFromMemory);
 }
 
 }  // namespace hanim::gltf
