@@ -194,6 +194,14 @@ void sceneHeader(parser::Scene& scene, const tinygltf::Model& m) {
   scene.profile = "Full";
   if (!m.asset.generator.empty()) scene.metas.push_back({"generator", m.asset.generator, {}, {}});
   if (!m.asset.copyright.empty()) scene.metas.push_back({"copyright", m.asset.copyright, {}, {}});
+  // What the file says of itself, first in the scene (so a file whose content has errors still
+  // reads as a scene with errors, not as nothing).
+  parser::NodePtr info = parser::makeNode("WorldInfo");
+  std::vector<std::string> lines = {"glTF " + m.asset.version};
+  if (!m.asset.generator.empty()) lines.push_back("generator: " + m.asset.generator);
+  if (!m.asset.copyright.empty()) lines.push_back("copyright: " + m.asset.copyright);
+  parser::setStrings(*info, "info", std::move(lines));
+  scene.body.statements.emplace_back(info);
 }
 
 // Meshes no humanoid claimed, in rest world coordinates, at the top of the scene.
