@@ -276,3 +276,34 @@ TEST_CASE("every file of the glTF corpus reads without errors") {
     CHECK(r.ok());
   }
 }
+
+TEST_CASE("a bad byteStride and a huge count are errors at their pointers") {
+  GltfBuilder b = twoJointFile();
+  b.doc["bufferViews"][0]["byteStride"] = 8;  // a multiple of 4, but shorter than a VEC3
+  auto r = readBroken(b, "bad_stride");
+  CHECK(errorWith(r, "/bufferViews/0/byteStride"));
+  GltfBuilder c = twoJointFile();
+  c.doc["accessors"][0]["count"] = 2000000000;
+  auto rc = readBroken(c, "huge_count");
+  const auto* d = errorWith(rc, "/accessors/0/count");
+  REQUIRE(d);
+  CHECK(d->code == "gltf-accessor-count");
+}
+
+TEST_CASE("two skins with no joint in common are two humanoids") {
+  GltfBuilder b = twoJointFile();
+  // A second figure: a copy of the two joints (nodes 3 → 4) with a skin of its own.
+  b.doc["nodes"].push_back({{"name", "Root2"}, {"translation", {5, 0, 0}}, {"children", {4}}});
+  b.doc["nodes"].push_back({{"name", "Child2"}, {"translation", {0, 1, 0}}});
+  // Debian's TinyGLTF 2.7 refuses a skin without inverseBindMatrices (glTF allows it).
+  b.doc["skins"].push_back({{"joints", {3, 4}}, {"inverseBindMatrices", 4}});
+  b.doc["scenes"][0]["nodes"] = {0, 1, 3};
+  auto r = readBroken(b, "two_skins");
+  REQUIRE(r.ok());
+  auto hs = hanim::buildHumanoids(r.scene).value;
+  REQUIRE(hs.size() == 2);
+  CHECK(hs[0].jointCount() == 2);
+  CHECK(hs[1].jointCount() == 2);
+  CHECK((hs[1].centers[0] - Eigen::Vector3d(5, 0, 0)).norm() < 1e-7);
+  CHECK((hs[1].centers[1] - Eigen::Vector3d(5, 1, 0)).norm() < 1e-7);
+}
