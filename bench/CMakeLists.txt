@@ -57,3 +57,9 @@ add_executable(read_gltf read_gltf.cpp bench_json.cpp)
 target_link_libraries(read_gltf PRIVATE hanim::core benchmark::benchmark TinyGLTF::TinyGLTF)
 target_include_directories(read_gltf PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(read_gltf PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# bench/write_gltf: JinLOA4Animated exported to GLB, beside the same scene written as X3D XML.
+add_executable(write_gltf write_gltf.cpp bench_json.cpp)
+target_link_libraries(write_gltf PRIVATE hanim::core benchmark::benchmark)
+target_include_directories(write_gltf PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(write_gltf PRIVATE HANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

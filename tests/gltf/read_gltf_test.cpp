@@ -307,3 +307,32 @@ TEST_CASE("two skins with no joint in common are two humanoids") {
   CHECK((hs[1].centers[0] - Eigen::Vector3d(5, 0, 0)).norm() < 1e-7);
   CHECK((hs[1].centers[1] - Eigen::Vector3d(5, 1, 0)).norm() < 1e-7);
 }
+
+TEST_CASE("a CUBICSPLINE translation plays glTF's Hermite curve") {
+  GltfBuilder b = twoJointFile();
+  // Child translation from (0,1,0) to (0,2,0) over 1 s, out-tangent of the first key (0,0,4)
+  // m/s, in-tangent of the second (0,0,-4): the curve bulges along Z by
+  // z(u) = 4(u³ − 2u² + u) − 4(u³ − u²) = 4u(1 − u), 1 m at u = ½, where a linear key would
+  // stay at z = 0. Layout per key: in-tangent, value, out-tangent.
+  const int values = b.floats({0, 0, 0, 0, 1, 0, 0, 0, 4,  //
+                               0, 0, -4, 0, 2, 0, 0, 0, 0},
+                              "VEC3", 3);
+  b.doc["animations"][0]["samplers"][1]["output"] = values;
+  b.doc["animations"][0]["samplers"][1]["interpolation"] = "CUBICSPLINE";
+  Loaded l = load(b.writeGltf(scratch(), "cubic"));
+  REQUIRE(l.read.ok());
+  REQUIRE(l.clips.size() == 1);
+  for (double u : {0.25, 0.5, 0.625}) {  // resampling points (8 per key interval)
+    CAPTURE(u);
+    hanim::Pose pose = hanim::restPose(l.h);
+    hanim::anim::sampleClip(l.h, l.clips[0], u, pose);
+    hanim::Globals g;
+    REQUIRE(hanim::computeGlobals(l.h, pose, g));
+    const double h00 = 2 * u * u * u - 3 * u * u + 1, h10 = u * u * u - 2 * u * u + u,
+                 h01 = -2 * u * u * u + 3 * u * u, h11 = u * u * u - u * u;
+    const Eigen::Vector3d local = h00 * Eigen::Vector3d(0, 1, 0) + h10 * Eigen::Vector3d(0, 0, 4) +
+                                  h01 * Eigen::Vector3d(0, 2, 0) + h11 * Eigen::Vector3d(0, 0, -4);
+    const Eigen::Vector3d expected = rootWorld(u) * local;
+    CHECK((g.worldCenters[1] - expected).norm() < 1e-6);
+  }
+}
