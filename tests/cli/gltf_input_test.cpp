@@ -96,3 +96,35 @@ TEST_CASE("a broken glTF is an error at its JSON pointer, line and column, exit 
   CHECK(r.err.find(bad.string() + ":5:") != std::string::npos);
   CHECK(r.err.find("error: /accessors/0/count: 3 elements of 12 bytes") != std::string::npos);
 }
+
+TEST_CASE("the verbs that take a scene take a VRM avatar") {
+  if (!haveGltfCorpus()) {
+    MESSAGE("skipped: ../shared/models/external-gltf is absent");
+    return;
+  }
+  const std::string vrm = shellQuote(gltfCorpus("cool_loops.vrm").string());
+  const fs::path out = scratch();
+  const std::string keys =
+      shellQuote((hanim::test::sourceDir() / "models/loa1_walk.keys.json").string());
+  const std::string bvh =
+      shellQuote((hanim::test::sharedDir() / "models/external/pybvh/cmu_12_01_walk.bvh").string());
+  const std::string o = " --force -o " + shellQuote(out.string()) + "/";
+  for (const std::string& args :
+       {"fk " + vrm + " --json", "check " + vrm,
+        "reach " + vrm +
+            " --effector r_radiocarpal --target 0.3,1.2,0.3 --fix "
+            "l_talocrural r_talocrural",
+        "animate " + vrm + " " + keys + o + "animate.x3d",
+        "edit " + vrm + " --keys " + keys + " --walk" + o + "edit.x3d",
+        "import-bvh " + bvh + " --onto " + vrm + o + "bvh.x3d", "upgrade " + vrm + o + "up.x3d",
+        "export " + vrm + o + "export.x3d", "export " + vrm + o + "export.glb",
+        "render " + vrm + " --size 160x120" + o + "render.png"}) {
+    CAPTURE(args);
+    auto r = runHanim(args);
+    CAPTURE(r.err);
+    CHECK(r.exitCode == 0);
+  }
+  for (const char* f :
+       {"animate.x3d", "edit.x3d", "bvh.x3d", "up.x3d", "export.x3d", "export.glb", "render.png"})
+    CHECK_MESSAGE(fs::file_size(out / f) > 1000, f);
+}
