@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "gltf/data_url.h"
 #include "gltf/detail/gltf_scene.h"
 #include "gltf/read_any_scene.h"
 #include "parser/file_bytes.h"
@@ -122,6 +123,57 @@ bool checkUris(const GltfSource& src, const nlohmann::json& j, bool allowOutside
     }
   }
   return ok;
+}
+
+// glTF lets a skin leave out inverseBindMatrices (identity matrices); Debian's TinyGLTF 2.7
+// refuses such a skin. The text handed to TinyGLTF gets an accessor of identity matrices for
+// each (a new data: URI buffer at the end of the arrays, so every JSON pointer of the file still
+// names what it named). Returns the bytes to load: `bytes` itself when nothing was missing.
+std::string withDefaultInverseBindMatrices(std::string_view bytes, nlohmann::json j) {
+  auto skins = j.find("skins");
+  if (skins == j.end() || !skins->is_array()) return std::string(bytes);
+  bool patched = false;
+  for (auto& skin : *skins) {
+    if (!skin.is_object() || skin.contains("inverseBindMatrices") || !skin.contains("joints") ||
+        !skin["joints"].is_array())
+      continue;
+    const std::size_t n = skin["joints"].size();
+    std::string data;
+    for (std::size_t k = 0; k < n; ++k)
+      for (int e = 0; e < 16; ++e) {
+        const float v = e % 5 == 0 ? 1.0f : 0.0f;
+        data.append(reinterpret_cast<const char*>(&v), 4);
+      }
+    if (!j["buffers"].is_array()) j["buffers"] = nlohmann::json::array();
+    if (!j["bufferViews"].is_array()) j["bufferViews"] = nlohmann::json::array();
+    if (!j["accessors"].is_array()) j["accessors"] = nlohmann::json::array();
+    j["buffers"].push_back(
+        {{"byteLength", data.size()}, {"uri", encodeDataUrl("application/octet-stream", data)}});
+    j["bufferViews"].push_back({{"buffer", j["buffers"].size() - 1}, {"byteLength", data.size()}});
+    j["accessors"].push_back({{"bufferView", j["bufferViews"].size() - 1},
+                              {"componentType", 5126},
+                              {"count", n},
+                              {"type", "MAT4"}});
+    skin["inverseBindMatrices"] = j["accessors"].size() - 1;
+    patched = true;
+  }
+  if (!patched) return std::string(bytes);
+  std::string json = j.dump();
+  if (!isGlb(bytes)) return json;
+  // GLB: the new JSON chunk, then every chunk after the old one as it was.
+  while (json.size() % 4) json += ' ';
+  std::uint32_t oldChunk;
+  std::memcpy(&oldChunk, bytes.data() + 12, 4);
+  const std::string_view rest = bytes.substr(std::min<std::size_t>(bytes.size(), 20 + oldChunk));
+  std::string out(bytes.substr(0, 12));
+  auto put = [&](std::uint32_t v, std::size_t at) { std::memcpy(out.data() + at, &v, 4); };
+  out.append(8, '\0');
+  put(static_cast<std::uint32_t>(json.size()), 12);
+  put(0x4E4F534A, 16);
+  out += json;
+  out += rest;
+  put(static_cast<std::uint32_t>(out.size()), 8);
+  return out;
 }
 
 struct LoadContext {
@@ -270,7 +322,8 @@ parser::ReadResult readGltfFromMemory(std::string_view bytes, const std::string&
   if (!checkUris(src, j, options.read.allowOutsideFolder)) return r;
   tinygltf::Model model;
   LoadContext ctx{&src, options.read.limits.maxFileBytes};
-  if (!loadModel(bytes, name, ctx, model, r.diagnostics)) return r;
+  const std::string loadable = withDefaultInverseBindMatrices(bytes, j);
+  if (!loadModel(loadable, name, ctx, model, r.diagnostics)) return r;
   src.model = &model;
   src.imageBytes.resize(model.images.size());
   src.imageMime.resize(model.images.size());

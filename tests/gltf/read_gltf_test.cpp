@@ -295,8 +295,9 @@ TEST_CASE("two skins with no joint in common are two humanoids") {
   // A second figure: a copy of the two joints (nodes 3 → 4) with a skin of its own.
   b.doc["nodes"].push_back({{"name", "Root2"}, {"translation", {5, 0, 0}}, {"children", {4}}});
   b.doc["nodes"].push_back({{"name", "Child2"}, {"translation", {0, 1, 0}}});
-  // Debian's TinyGLTF 2.7 refuses a skin without inverseBindMatrices (glTF allows it).
-  b.doc["skins"].push_back({{"joints", {3, 4}}, {"inverseBindMatrices", 4}});
+  // No inverseBindMatrices: glTF's default, identity matrices (which Debian's TinyGLTF 2.7
+  // refuses on its own).
+  b.doc["skins"].push_back({{"joints", {3, 4}}});
   b.doc["scenes"][0]["nodes"] = {0, 1, 3};
   auto r = readBroken(b, "two_skins");
   REQUIRE(r.ok());
@@ -306,6 +307,16 @@ TEST_CASE("two skins with no joint in common are two humanoids") {
   CHECK(hs[1].jointCount() == 2);
   CHECK((hs[1].centers[0] - Eigen::Vector3d(5, 0, 0)).norm() < 1e-7);
   CHECK((hs[1].centers[1] - Eigen::Vector3d(5, 1, 0)).norm() < 1e-7);
+  // Identity inverse binds: B = W(rest) · I, the rest world matrices, translations (5,0,0) and
+  // (5,1,0).
+  REQUIRE(hs[1].jointBindingPositions.size() == 2);
+  CHECK((hs[1].jointBindingPositions[1] - Eigen::Vector3d(5, 1, 0)).norm() < 1e-7);
+  // The same file as GLB.
+  const fs::path glb = scratch() / "two_skins.glb";
+  std::ofstream(glb, std::ios::binary) << b.glb();
+  auto rg = hanim::gltf::readAnyScene(glb.string());
+  REQUIRE(rg.ok());
+  CHECK(hanim::buildHumanoids(rg.scene).value.size() == 2);
 }
 
 TEST_CASE("a CUBICSPLINE translation plays glTF's Hermite curve") {
