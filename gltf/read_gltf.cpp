@@ -129,6 +129,8 @@ bool checkUris(const GltfSource& src, const nlohmann::json& j, bool allowOutside
 // refuses such a skin. The text handed to TinyGLTF gets an accessor of identity matrices for
 // each (a new data: URI buffer at the end of the arrays, so every JSON pointer of the file still
 // names what it named). Returns the bytes to load: `bytes` itself when nothing was missing.
+constexpr std::size_t kMaxDefaultBindJoints = std::size_t{1} << 16;
+
 std::string withDefaultInverseBindMatrices(std::string_view bytes, nlohmann::json j) {
   auto skins = j.find("skins");
   if (skins == j.end() || !skins->is_array()) return std::string(bytes);
@@ -138,6 +140,7 @@ std::string withDefaultInverseBindMatrices(std::string_view bytes, nlohmann::jso
         !skin["joints"].is_array())
       continue;
     const std::size_t n = skin["joints"].size();
+    if (n > kMaxDefaultBindJoints) continue;  // left to TinyGLTF to refuse
     std::string data;
     for (std::size_t k = 0; k < n; ++k)
       for (int e = 0; e < 16; ++e) {
