@@ -122,6 +122,8 @@ double animationDuration(const GltfSource& src, const tinygltf::Animation& a) {
 // hanim's writer keeps the TimeSensor's fields in extras.hanim (loop, startTime, stopTime,
 // enabled), so a clip comes back with the timing it left with.
 void readTimingExtras(const tinygltf::Value& extras, anim::ClipTiming& timing) {
+  // Value::Get asserts that the value is an object: ask only objects.
+  if (!extras.IsObject() || !extras.Has("hanim")) return;
   const tinygltf::Value& hx = extras.Get("hanim");
   if (!hx.IsObject()) return;
   if (hx.Get("loop").IsBool()) timing.loop = hx.Get("loop").Get<bool>();
