@@ -29,9 +29,4 @@ parser::ReadOptions& inputReadOptions();
 // Reads a file; the --map table's own errors come first in its diagnostics.
 parser::ReadResult readInput(const std::string& path);
 
-// The joint name table of the humanoids a glTF / VRM reading produced (from each joint's
-// "gltf-node" metadata): one `NODE HANIM  # source from` line per joint, `-` where the joint
-// kept its own name; empty when the scene holds no such joints.
-std::string gltfNameMapText(const parser::Scene& scene);
-
 }  // namespace hanim::cli

@@ -212,6 +212,18 @@ void checkJointCentres(const Gltf& g, const std::vector<NodeTrs>& trs, const Hum
   CHECK(worst <= tolerance);
 }
 
+// skinCoord indices by their position rounded to float, as the GLB stores it: the writer may
+// split a point into several glTF vertices, and this finds its index again.
+using PointsByPosition = std::map<std::array<float, 3>, std::vector<int>>;
+PointsByPosition pointsByFloatPosition(const std::vector<Vec3>& points) {
+  PointsByPosition out;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    out[{static_cast<float>(points[i].x()), static_cast<float>(points[i].y()),
+         static_cast<float>(points[i].z())}]
+        .push_back(static_cast<int>(i));
+  return out;
+}
+
 bool hasSkinnedMesh(const tinygltf::Model& m) {
   for (const tinygltf::Node& n : m.nodes)
     if (n.skin >= 0 && n.mesh >= 0) return true;
@@ -227,11 +239,7 @@ void checkSkin(const Gltf& g, const std::vector<NodeTrs>& trs, const Humanoid& h
   const std::vector<Vec3> rest = skinCoordPoints(h);
   Result<SkinBinding> bound = bindSkin(h, static_cast<int>(rest.size()));
   const std::vector<Vec3> skinned = skinnedPoints(bound.value, globals.joints, rest);
-  std::map<std::array<float, 3>, std::vector<int>> byPosition;
-  for (std::size_t i = 0; i < rest.size(); ++i)
-    byPosition[{static_cast<float>(rest[i].x()), static_cast<float>(rest[i].y()),
-                static_cast<float>(rest[i].z())}]
-        .push_back(static_cast<int>(i));
+  const PointsByPosition byPosition = pointsByFloatPosition(rest);
   const tinygltf::Skin& skin = m.skins[0];
   const std::vector<Eigen::Matrix4d> w = worldMatrices(g, trs);
   const std::vector<float> ibm = accessorData<float>(m, skin.inverseBindMatrices, 16);
@@ -633,11 +641,7 @@ void checkWithThree(const Loaded& in, const std::string& name,
     }
     if (at.contains("meshes") && hasSkinnedMesh(g.model)) {
       const std::vector<Vec3> skinned = skinnedPoints(bound.value, globals.joints, rest);
-      std::map<std::array<float, 3>, std::vector<int>> byPosition;
-      for (std::size_t i = 0; i < rest.size(); ++i)
-        byPosition[{static_cast<float>(rest[i].x()), static_cast<float>(rest[i].y()),
-                    static_cast<float>(rest[i].z())}]
-            .push_back(static_cast<int>(i));
+      const PointsByPosition byPosition = pointsByFloatPosition(rest);
       for (const nlohmann::json& m : at["meshes"]) {
         const tinygltf::Primitive& p =
             g.model.meshes[m["mesh"].get<int>()].primitives[m["primitive"].get<int>()];
