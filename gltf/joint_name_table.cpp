@@ -1,6 +1,7 @@
 #include "gltf/joint_name_table.h"
 
 #include "hanim/humanoid.h"
+#include "parser/metadata.h"
 
 namespace hanim::gltf {
 namespace {
@@ -15,15 +16,9 @@ std::string jointNameTable(const parser::Scene& scene) {
   std::string out;
   parser::forEachNode(scene.body, [&](const parser::NodePtr& n) {
     if (hanimKind(*n) != HAnimKind::Joint) return;
-    const parser::Field* md = n->field("metadata");
-    if (!md || md->value.nodes.empty() || !md->value.nodes[0]) return;
-    const parser::Node& m = *md->value.nodes[0];
-    const parser::Field* name = m.field("name");
-    const parser::Field* value = m.field("value");
-    if (!name || name->value.strings.empty() || name->value.strings[0] != "gltf-node" || !value ||
-        value->value.strings.size() < 3)
-      return;
-    const auto& v = value->value.strings;
+    const parser::FieldValue* value = parser::metadataValue(*n, "gltf-node");
+    if (!value || value->strings.size() < 3) return;
+    const auto& v = value->strings;
     const parser::Field* jn = n->field("name");
     const std::string hanimName = jn && !jn->value.strings.empty() ? jn->value.strings[0] : "";
     const bool mapped = v[1] != "none";

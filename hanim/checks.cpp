@@ -11,6 +11,7 @@
 #include "hanim/name_mapping.h"
 #include "hanim/skin.h"
 #include "hanim/standard_names.h"
+#include "parser/metadata.h"
 
 namespace hanim {
 namespace {
@@ -232,14 +233,9 @@ class Checker {
   void gltfNames() {
     std::map<std::string, int> bySource;
     for (const Joint& j : h_.joints) {
-      const parser::Field* md = j.origin.node ? j.origin.node->field("metadata") : nullptr;
-      if (!md || md->value.nodes.empty() || !md->value.nodes[0]) continue;
-      const parser::Field* name = md->value.nodes[0]->field("name");
-      const parser::Field* value = md->value.nodes[0]->field("value");
-      if (!name || name->value.strings != std::vector<std::string>{"gltf-node"} || !value ||
-          value->value.strings.size() < 2)
-        continue;
-      ++bySource[value->value.strings[1]];
+      const parser::FieldValue* v =
+          j.origin.node ? parser::metadataValue(*j.origin.node, "gltf-node") : nullptr;
+      if (v && v->strings.size() >= 2) ++bySource[v->strings[1]];
     }
     if (bySource.empty()) return;
     std::string msg;

@@ -12,28 +12,19 @@
 #include "gltf/read_any_scene.h"
 #include "hanim/forward_kinematics.h"
 #include "hanim/skin.h"
+#include "parser/metadata.h"
 #include "tests/gltf/web_gltf_run.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-// The metadata value strings of a node's `name`-d metadata child, or empty.
-const hanim::parser::FieldValue* metadataValue(const hanim::parser::Node& n,
-                                               const std::string& name) {
-  const hanim::parser::Field* md = n.field("metadata");
-  if (!md || md->value.nodes.empty() || !md->value.nodes[0]) return nullptr;
-  const hanim::parser::Field* nm = md->value.nodes[0]->field("name");
-  const hanim::parser::Field* v = md->value.nodes[0]->field("value");
-  if (!nm || nm->value.strings.empty() || nm->value.strings[0] != name || !v) return nullptr;
-  return &v->value;
-}
-
 // glTF node index of each joint (from its "gltf-node" metadata), -1 when none.
 std::vector<int> jointNodes(const hanim::Humanoid& h) {
   std::vector<int> out;
   for (const hanim::Joint& j : h.joints) {
-    const auto* v = j.origin.node ? metadataValue(*j.origin.node, "gltf-node") : nullptr;
+    const auto* v =
+        j.origin.node ? hanim::parser::metadataValue(*j.origin.node, "gltf-node") : nullptr;
     out.push_back(v && v->strings.size() >= 4 ? std::stoi(v->strings[3]) : -1);
   }
   return out;
@@ -72,7 +63,7 @@ void compareJoints(const hanim::Globals& g, const std::vector<int>& nodes,
 void compareVertices(const hanim::Humanoid& h, const std::vector<hanim::Vec3>& skinned,
                      const nlohmann::json& three, Worst& w) {
   for (const hanim::parser::NodePtr& shape : h.skin) {
-    const auto* v = metadataValue(*shape, "gltf-primitive");
+    const auto* v = hanim::parser::metadataValue(*shape, "gltf-primitive");
     if (!v || v->numbers.size() < 5) continue;
     const int node = int(v->numbers[0]), prim = int(v->numbers[2]);
     const auto first = std::size_t(v->numbers[3]), count = std::size_t(v->numbers[4]);
