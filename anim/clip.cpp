@@ -75,6 +75,14 @@ TimeSensorState timeSensorAt(const ClipTiming& timing, double now) {
   return s;
 }
 
+TimeSensorState timeSensorAfter(const ClipTiming& timing, double elapsed) {
+  // Counted from 0 rather than from startTime + elapsed, so the fraction is not rounded.
+  ClipTiming started = timing;
+  started.startTime = 0;
+  started.stopTime = 0;  // ≤ startTime: ignored
+  return timeSensorAt(started, elapsed);
+}
+
 int findClip(const std::vector<Clip>& clips, std::string_view name) {
   for (std::size_t i = 0; i < clips.size(); ++i)
     if (clips[i].name == name) return static_cast<int>(i);

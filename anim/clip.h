@@ -71,7 +71,7 @@ struct TimeSensorState {
   double fraction = 0;   // the last fraction_changed sent (0 when not started)
 };
 
-// X3D TimeSensor rules, at absolute time `now`:
+// X3D TimeSensor rules (19775-1 §8.2.4, §8.4.1), at absolute time `now`:
 // - disabled, or now < startTime: not started (no fraction: the pose stays as it was);
 // - the cycle runs from startTime; f = fractionalPart((now − startTime) / cycleInterval), and
 //   when f = 0 and now > startTime the fraction is 1 (so the end of every cycle is 1, and a
@@ -81,10 +81,20 @@ struct TimeSensorState {
 //   ≤ startTime is ignored, as the standard says);
 // - cycleInterval ≤ 0 (invalid): fraction 1 as soon as it starts.
 TimeSensorState timeSensorAt(const ClipTiming& timing, double now);
-// The same with the time counted from the clip's start (now = startTime + elapsed).
-inline TimeSensorState timeSensorAfter(const ClipTiming& timing, double elapsed) {
-  return timeSensorAt(timing, timing.startTime + elapsed);
-}
+
+// The clip's clock `elapsed` seconds after it starts, as a browser plays it. This is the one rule
+// for "T seconds into a clip" (hanim sample --time, render --time / --frames, view's time slider).
+// A browser starts a clip when a TouchSensor's touchTime or a script sets its startTime to now,
+// or at load when its startTime is past and its stopTime ≤ startTime. Either way the file's
+// stopTime is in the past by then (SFTime counts seconds from 1970: `startTime -1 stopTime 0`
+// and `startTime 0 stopTime 5` are instants of 1970). So:
+// - the cycle runs from the start: fraction = fractionalPart(elapsed / cycleInterval), 1 at the
+//   end of every cycle, as timeSensorAt;
+// - the file's stopTime is at or before the new startTime and is ignored: loop TRUE runs on
+//   for ever, loop FALSE ends after one cycle at fraction 1 and holds it;
+// - elapsed < 0 (before the start) or enabled FALSE: not started.
+// The same as timeSensorAt with startTime 0 and no stopTime.
+TimeSensorState timeSensorAfter(const ClipTiming& timing, double elapsed);
 
 // Index of the clip with this name, or -1.
 int findClip(const std::vector<Clip>& clips, std::string_view name);

@@ -40,8 +40,8 @@ Quat slerpShortest(const Quat& a, const Quat& b, double w);
 void sampleClipAtFraction(const Humanoid& h, const Clip& clip, double fraction, Pose& pose,
                           SampleCache* cache = nullptr);
 
-// The clip at `t` seconds after its start, with its TimeSensor's rules (clip.h). When the
-// sensor has not started (disabled, or t < 0) the pose is left alone. Returns the state.
+// The clip at `t` seconds after its start, as a browser plays it (timeSensorAfter, clip.h).
+// When the sensor has not started (disabled, or t < 0) the pose is left alone. Returns the state.
 TimeSensorState sampleClip(const Humanoid& h, const Clip& clip, double t, Pose& pose,
                            SampleCache* cache = nullptr);
 

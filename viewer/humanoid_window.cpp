@@ -173,7 +173,13 @@ struct HumanoidWindowSession {
 
   void setTime(double t) {
     time = std::clamp(t, 0.0, duration());
-    if (clip >= 0) anim::sampleClipAtFraction(*humanoid, clips[clip], time / duration(), pose);
+    if (clip >= 0) {
+      // The clip's clock (anim::timeSensorAfter); the chosen clip plays even when disabled.
+      anim::ClipTiming timing = clips[clip].timing;
+      timing.enabled = true;
+      const double fraction = anim::timeSensorAfter(timing, time).fraction;
+      anim::sampleClipAtFraction(*humanoid, clips[clip], fraction, pose);
+    }
     timeSlider->blockSignals(true);
     timeSlider->setValue(static_cast<int>(std::lround(time * 1000)));
     timeSlider->blockSignals(false);

@@ -20,11 +20,21 @@ inline bool haveXite() {
          std::filesystem::exists(sourceDir() / "web/xite/node_modules/x_ite-node");
 }
 
+// What inspect.js does besides --time: TimeSensors to start as a TouchSensor would (--start
+// DEF), fields to report at every time (--field DEF.field). Names must not hold a quote.
+struct XiteRunOptions {
+  std::vector<std::string> start;
+  std::vector<std::string> fields;
+};
+
 // inspect.js --time T… FILE…; one JSON object per file, in order (fewer when the harness failed).
 inline std::vector<nlohmann::json> runXiteInspect(const std::vector<std::string>& files,
-                                                  const std::vector<double>& times) {
+                                                  const std::vector<double>& times,
+                                                  const XiteRunOptions& options = {}) {
   std::string cmd = "node '" + (sourceDir() / "web/xite/inspect.js").string() + "'";
   for (double t : times) cmd += " --time " + std::to_string(t);
+  for (const std::string& s : options.start) cmd += " --start '" + s + "'";
+  for (const std::string& f : options.fields) cmd += " --field '" + f + "'";
   for (const std::string& f : files) cmd += " '" + f + "'";
   cmd += " 2>/dev/null";
   std::vector<nlohmann::json> out;

@@ -1,19 +1,23 @@
 #!/usr/bin/env node
 "use strict";
-// node inspect.js [--time T ...] [--xml] [--vrml] [--pretty] FILE.x3d [FILE2 ...]
+// node inspect.js [--time T ...] [--start DEF ...] [--field DEF.field ...] [--xml] [--vrml] [--pretty] FILE.x3d [FILE2 ...]
 // Loads every file in one headless X_ITE browser and prints one JSON object per file (one line
 // each, or indented with --pretty) on stdout. See README.md.
 
-const usage = `usage: node inspect.js [--time T ...] [--xml] [--vrml] [--pretty] FILE [FILE ...]
+const usage = `usage: node inspect.js [--time T ...] [--start DEF ...] [--field DEF.field ...]
+                         [--xml] [--vrml] [--pretty] FILE [FILE ...]
   --time T   also report joint positions with every TimeSensor T seconds after its start
              (repeatable; T >= 0)
+  --start DEF  also start this TimeSensor when the times begin, as a TouchSensor would
+             (startTime = now; repeatable)
+  --field DEF.field  also report this field of this node at every --time (repeatable)
   --xml      include X_ITE's serialisation (toXMLString) as "xml"
   --vrml     include X_ITE's serialisation (toVRMLString) as "vrml"
   --pretty   indent the JSON (one object per file, separated by newlines)
   --timing   print load timings to stderr`;
 
 function parseArgs(argv) {
-  const opts = { times: [], xml: false, vrml: false, pretty: false, timing: false, files: [] };
+  const opts = { times: [], start: [], fields: [], xml: false, vrml: false, pretty: false, timing: false, files: [] };
   for (let i = 0; i < argv.length; ++i) {
     const a = argv[i];
     if (a === "--time" || a === "-t") {
@@ -25,6 +29,10 @@ function parseArgs(argv) {
       const t = Number(a.slice(7));
       if (!Number.isFinite(t) || t < 0) throw new Error(`bad ${a}`);
       opts.times.push(t);
+    } else if (a === "--start" || a === "--field") {
+      const v = argv[++i];
+      if (!v) throw new Error(`${a} needs a value`);
+      (a === "--start" ? opts.start : opts.fields).push(v);
     } else if (a === "--xml") opts.xml = true;
     else if (a === "--vrml") opts.vrml = true;
     else if (a === "--pretty") opts.pretty = true;

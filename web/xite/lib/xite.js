@@ -425,6 +425,59 @@ function restartRunningSensors(browser, sensors, t0Ms) {
   return running;
 }
 
+// Start the named TimeSensors at t0 the way a TouchSensor's touchTime ROUTEd to startTime, or a
+// script, starts them: startTime = t0 (X_ITE then applies every TimeSensor rule itself, e.g. a
+// stopTime at or before the new startTime is ignored). Returns the names not found or not
+// TimeSensors.
+function startSensorsByName(browser, scene, names, t0Ms) {
+  const missing = [];
+  const started = [];
+  for (const name of names) {
+    let node = null;
+    try {
+      node = scene.getNamedNode(name)?.getValue?.() ?? null;
+    } catch {
+      node = null;
+    }
+    if (node && hasType(node, "TimeSensor")) started.push(node);
+    else missing.push(name);
+  }
+  browser.advanceOnlyTime();
+  for (const s of started) s.getField("startTime").setValue(t0Ms / 1000);
+  browser[PROCESS_EVENTS]();
+  return missing;
+}
+
+// "DEF.field" of a named node (a PROTO instance's interface field too), as JSON: numbers and
+// booleans as they are, vectors and rotations as arrays (SFRotation: x y z angle), MF fields as
+// arrays of those. null when the node or field does not exist.
+function fieldValue(scene, spec) {
+  const dot = spec.lastIndexOf(".");
+  if (dot <= 0) return null;
+  let node = null;
+  try {
+    node = scene.getNamedNode(spec.slice(0, dot))?.getValue?.() ?? null;
+  } catch {
+    return null;
+  }
+  let field = null;
+  try {
+    field = node?.getField(spec.slice(dot + 1)) ?? null;
+  } catch {
+    return null;
+  }
+  return field ? fieldJSON(field) : null;
+}
+
+function fieldJSON(field) {
+  const type = field.getTypeName();
+  if (type === "SFRotation") return [field.x, field.y, field.z, field.angle];
+  if (/^SFVec[234][fd]$|^SFColor/.test(type)) return Array.from(field);
+  if (type.startsWith("MF")) return Array.from(field, (v) => (typeof v === "object" && v !== null ? fieldJSON(v) : v));
+  const v = field.getValue();
+  return typeof v === "object" ? String(field) : v;
+}
+
 // Put the browser clock at t0 + T seconds and let X_ITE run its own time and routing code:
 // TimeSensor.set_time (cycle / loop / stop logic, fraction_changed), then the ROUTEs into the
 // interpolators and on into the joints.
@@ -527,6 +580,9 @@ async function inspectFile(browser, file, options = {}) {
     if (times.length) {
       const sensors = collectTimeSensors(scene);
       restartRunningSensors(browser, sensors, t0Ms);
+      const notStarted = startSensorsByName(browser, scene, options.start ?? [], t0Ms);
+      if (notStarted.length) result.errors.push(`--start: no TimeSensor named ${notStarted.join(", ")}`);
+      const fieldSpecs = options.fields ?? [];
       const order = times.map((t, i) => [t, i]).sort((a, b) => a[0] - b[0]);
       const poses = new Array(times.length);
       for (const [T, i] of order) {
@@ -540,6 +596,7 @@ async function inspectFile(browser, file, options = {}) {
           timeSensors: sensors.map((s) => timeSensorState(s, t0Ms / 1000)),
           humanoids: poseSnapshot(scene, findHumanoids(scene)),
         };
+        if (fieldSpecs.length) poses[i].fields = Object.fromEntries(fieldSpecs.map((f) => [f, fieldValue(scene, f)]));
       }
       result.poses = poses;
     }
