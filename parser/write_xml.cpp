@@ -391,30 +391,35 @@ class XmlWriter {
       return;
     }
     out_ += '>';
-    if (!n.is.empty()) {
-      newline(depth + 1);
-      out_ += "<IS>";
-      for (const IsConnection& c : n.is) {
-        newline(depth + 2);
-        out_ += "<connect";
-        attr("nodeField", c.nodeField);
-        attr("protoField", c.protoField);
-        out_ += "/>";
-      }
-      newline(depth + 1);
-      out_ += "</IS>";
-    }
+    // The schema's order: <field> (Script, shaders) or <fieldValue> (ProtoInstance), then <IS>,
+    // then child nodes.
     for (const FieldDecl& f : n.userFields) fieldDecl(f, true, scope, depth + 1);
+    if (proto)
+      for (const Field& f : n.fields) fieldValue(f, scope, depth + 1);
+    isConnections(n, depth + 1);
     for (const Field& f : n.fields) {
-      if (proto) {
-        fieldValue(f, scope, depth + 1);
-      } else if (isNodeType(f.value.type)) {
+      if (!proto && isNodeType(f.value.type)) {
         const bool unknown = n.unknownType || !typeInfo(n);
         for (const NodePtr& c : f.value.nodes) node(c, &f.name, scope, depth + 1, unknown);
       }
     }
     newline(depth);
     close(n, proto);
+  }
+
+  void isConnections(const Node& n, int depth) {
+    if (n.is.empty()) return;
+    newline(depth);
+    out_ += "<IS>";
+    for (const IsConnection& c : n.is) {
+      newline(depth + 1);
+      out_ += "<connect";
+      attr("nodeField", c.nodeField);
+      attr("protoField", c.protoField);
+      out_ += "/>";
+    }
+    newline(depth);
+    out_ += "</IS>";
   }
 
   void fieldValue(const Field& f, Scope& scope, int depth) {
