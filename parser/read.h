@@ -44,5 +44,7 @@ ReadResult readSceneFromMemory(std::string_view bytes, const std::string& name,
 // Per-encoding readers on decompressed text. Classic handles `#VRML V2.0 utf8` and `#X3D`.
 ReadResult readClassic(std::string_view text, const std::string& name, const ReadOptions& options);
 ReadResult readXml(std::string_view text, const std::string& name, const ReadOptions& options);
+// X3D JSON (ISO/IEC 19776-5), read through the XML reader's rules (parser/read_json.cpp).
+ReadResult readJson(std::string_view text, const std::string& name, const ReadOptions& options);
 
 }  // namespace hanim::parser

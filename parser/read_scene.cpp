@@ -163,26 +163,32 @@ ReadResult readMemory(std::string_view bytes, const std::string& name, ExternCon
                           "file is UTF-16, not UTF-8 (VRML and X3D files must be UTF-8)");
       return r;
     case Sniffed::Json:
-      r.diagnostics.error("json-encoding", name, {1, 1},
-                          "X3D JSON encoding is not supported; convert it to .x3d or .x3dv");
-      return r;
+      r = readJson(bytes, name, ctx.options);
+      if (ext && *ext != Encoding::Json)
+        r.diagnostics.warning("extension-mismatch", name, {1, 1},
+                              "file name says " + std::string(encodingName(*ext)) +
+                                  " but the content is JSON; reading it as X3D JSON");
+      break;
     case Sniffed::Other:
       r.diagnostics.error("not-x3d", name, {1, 1},
-                          "not a VRML or X3D file: expected '#VRML V2.0 utf8', '#X3D' or '<'");
+                          "not a VRML or X3D file: expected '#VRML V2.0 utf8', '#X3D', '<' or '{'");
       return r;
     case Sniffed::Classic:
       r = readClassic(bytes, name, ctx.options);
-      if (ext == Encoding::Xml)
+      if (ext == Encoding::Xml || ext == Encoding::Json)
         r.diagnostics.warning("extension-mismatch", name, {1, 1},
-                              "file name says X3D XML (.x3d) but the content is classic encoding; "
-                              "reading it as classic encoding");
+                              "file name says " + std::string(encodingName(*ext)) +
+                                  " but the content is classic encoding; reading it as classic "
+                                  "encoding");
       break;
     case Sniffed::Xml:
       r = readXml(bytes, name, ctx.options);
       if (ext && *ext != Encoding::Xml)
         r.diagnostics.warning("extension-mismatch", name, {1, 1},
-                              "file name says classic encoding but the content is XML; reading "
-                              "it as X3D XML");
+                              "file name says " +
+                                  std::string(*ext == Encoding::Json ? "X3D JSON"
+                                                                     : "classic encoding") +
+                                  " but the content is XML; reading it as X3D XML");
       break;
   }
   r.scene.sourcePath = name;

@@ -45,8 +45,9 @@ bool parseVersion(std::string_view v, int& major, int& minor) {
 }  // namespace
 
 XmlReader::XmlReader(std::string_view text, const std::string& name, const ReadOptions& options,
-                     ReadResult& out)
-    : text_(text), name_(name), options_(options), out_(out), source_(text) {}
+                     ReadResult& out, const XmlTreeLocations* locations)
+    : text_(text), name_(name), options_(options), out_(out), source_(text),
+      locations_(locations) {}
 
 void XmlReader::error(const char* code, SourceLoc loc, std::string msg) {
   out_.diagnostics.error(code, name_, loc, std::move(msg));
@@ -56,12 +57,22 @@ void XmlReader::warning(const char* code, SourceLoc loc, std::string msg) {
 }
 
 SourceLoc XmlReader::locate(const XmlNode* el) {
+  if (locations_) {
+    located_ = el;
+    auto it = locations_->elements.find(el);
+    return it != locations_->elements.end() ? it->second : SourceLoc{el->line, 0};
+  }
   std::size_t off = source_.nextStartTag(xmlName(el));
   if (off != XmlSource::npos) return source_.locAt(off);
   return {el->line, 0};
 }
 
 SourceLoc XmlReader::attrLoc(std::string_view attr, SourceLoc elementLoc) const {
+  if (locations_) {
+    const XmlAttr* a = located_ ? findAttr(located_, attr) : nullptr;
+    auto it = a ? locations_->attributes.find(a) : locations_->attributes.end();
+    return it != locations_->attributes.end() ? it->second : elementLoc;
+  }
   std::size_t off = source_.attributeOffset(attr);
   return off != XmlSource::npos ? source_.locAt(off) : elementLoc;
 }

@@ -10,6 +10,8 @@ std::string_view encodingName(Encoding e) {
       return "X3D classic";
     case Encoding::Xml:
       return "X3D XML";
+    case Encoding::Json:
+      return "X3D JSON";
   }
   return "?";
 }

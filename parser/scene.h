@@ -18,8 +18,9 @@ struct ProtoDecl;
 struct NodeTypeInfo;
 using NodePtr = std::shared_ptr<Node>;
 
-enum class Encoding : std::uint8_t { Vrml97, Classic, Xml };
-std::string_view encodingName(Encoding e);  // "VRML97", "X3D classic", "X3D XML"
+enum class Encoding : std::uint8_t { Vrml97, Classic, Xml, Json };
+// "VRML97", "X3D classic", "X3D XML", "X3D JSON"
+std::string_view encodingName(Encoding e);
 
 // A field value. Every numeric type (bools as 0/1, int32, floats, doubles, vectors, rotations,
 // colours, matrices, SFImage's width height components and pixels) is a flat list of numbers;

@@ -1,4 +1,4 @@
-// Writing scenes in the three encodings. What an encoding cannot express is reported as a
+// Writing scenes in the four encodings. What an encoding cannot express is reported as a
 // warning, never silently dropped; the scene is still written as completely as possible so
 // that reading it back gives the same scene.
 #pragma once
@@ -26,7 +26,8 @@ std::string writeScene(const Scene& scene, Encoding encoding, Diagnostics& diagn
 bool writeSceneFile(const Scene& scene, const std::string& path, Encoding encoding,
                     Diagnostics& diagnostics, const WriteOptions& options = {});
 
-// `.x3d` -> Xml, `.x3dv` -> Classic, `.wrl` -> Vrml97 (`.gz` / `.x3dz` / `.x3dvz` too).
+// `.x3d` -> Xml, `.x3dv` -> Classic, `.wrl` -> Vrml97, `.x3dj` / `.json` -> Json (`.gz` /
+// `.x3dz` / `.x3dvz` too).
 std::optional<Encoding> encodingFromExtension(const std::string& path);
 
 // Writes bytes to `path` atomically. False (with a message in `error`) on failure.

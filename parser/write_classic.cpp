@@ -275,7 +275,8 @@ class ClassicWriter {
 
   void value(const FieldValue& v, FieldType t, Scope& scope, int depth) {
     if (t == FieldType::Unknown) {
-      if (ctx_.scene.encoding == Encoding::Xml && !looksLikeClassicValue(v.raw))
+      if ((ctx_.scene.encoding == Encoding::Xml || ctx_.scene.encoding == Encoding::Json) &&
+          !looksLikeClassicValue(v.raw))
         out_ += quoted(v.raw);
       else
         out_ += v.raw;

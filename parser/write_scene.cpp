@@ -55,6 +55,8 @@ std::string writeScene(const Scene& scene, Encoding encoding, Diagnostics& diagn
       return detail::writer::writeClassic(scene, false, diagnostics, options);
     case Encoding::Vrml97:
       return detail::writer::writeClassic(scene, true, diagnostics, options);
+    case Encoding::Json:
+      return detail::writer::writeJson(scene, diagnostics, options);
   }
   return {};
 }
@@ -65,6 +67,7 @@ std::optional<Encoding> encodingFromExtension(const std::string& path) {
   if (endsWith(p, ".x3d") || endsWith(p, ".x3dz")) return Encoding::Xml;
   if (endsWith(p, ".x3dv") || endsWith(p, ".x3dvz")) return Encoding::Classic;
   if (endsWith(p, ".wrl") || endsWith(p, ".wrz")) return Encoding::Vrml97;
+  if (endsWith(p, ".x3dj") || endsWith(p, ".json")) return Encoding::Json;
   return std::nullopt;
 }
 

@@ -75,5 +75,6 @@ std::string x3dVersionFor(const Scene& scene, const WriteOptions& options);
 std::string writeClassic(const Scene& scene, bool vrml97, Diagnostics& diagnostics,
                          const WriteOptions& options);
 std::string writeXml(const Scene& scene, Diagnostics& diagnostics, const WriteOptions& options);
+std::string writeJson(const Scene& scene, Diagnostics& diagnostics, const WriteOptions& options);
 
 }  // namespace hanim::parser::detail::writer

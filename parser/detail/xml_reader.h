@@ -41,8 +41,9 @@ struct XmlScope {
 
 class XmlReader {
  public:
+  // `locations`: the tree was built from X3D JSON text, whose locations these are.
   XmlReader(std::string_view text, const std::string& name, const ReadOptions& options,
-            ReadResult& out);
+            ReadResult& out, const XmlTreeLocations* locations = nullptr);
   void readDocument(const XmlTree& tree);
 
   // --- shared helpers (read_xml.cpp) ---
@@ -96,6 +97,8 @@ class XmlReader {
   const ReadOptions& options_;
   ReadResult& out_;
   XmlSource source_;
+  const XmlTreeLocations* locations_ = nullptr;
+  const XmlNode* located_ = nullptr;  // the element located last (its attributes for attrLoc)
   std::vector<XmlScope> scopes_;
   std::vector<const Node*> open_;  // nodes being built (a USE of one is a cycle)
   struct UseSite {

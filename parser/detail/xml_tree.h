@@ -20,6 +20,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "parser/diagnostic.h"
@@ -84,6 +85,13 @@ struct XmlTree {
   XmlTree(const XmlTree&) = delete;
   XmlTree& operator=(const XmlTree&) = delete;
   ~XmlTree();
+};
+
+// Locations of a tree built from another encoding's text (X3D JSON, parser/json_to_xml.cpp):
+// the reader takes them from here instead of scanning XML source.
+struct XmlTreeLocations {
+  std::unordered_map<const XmlNode*, SourceLoc> elements;
+  std::unordered_map<const XmlAttr*, SourceLoc> attributes;
 };
 
 // Parses `text` with libxml2 (flags: XML_PARSE_*) into `tree`. libxml2's errors and warnings

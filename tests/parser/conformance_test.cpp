@@ -1,5 +1,5 @@
 // The parser conformance corpus of ../shared/conformance: every valid file reads with no error
-// and round-trips through all three encodings; every bad file gets a located diagnostic.
+// and round-trips through all four encodings; every bad file gets a located diagnostic.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -73,7 +73,10 @@ std::string base64Decode(const std::string& in) {
 // Name used when reading a re-encoded copy: same folder (so relative URLs still resolve),
 // extension of the new encoding.
 std::string copyName(const fs::path& original, Encoding e) {
-  const char* ext = e == Encoding::Xml ? ".x3d" : e == Encoding::Classic ? ".x3dv" : ".wrl";
+  const char* ext = e == Encoding::Xml       ? ".x3d"
+                    : e == Encoding::Classic ? ".x3dv"
+                    : e == Encoding::Json    ? ".x3dj"
+                                             : ".wrl";
   return (original.parent_path() / (original.stem().string() + ".roundtrip" + ext)).string();
 }
 
@@ -89,7 +92,7 @@ bool hasImportExport(const Diagnostics& d) {
 }
 
 void checkRoundTrip(const Scene& scene, const fs::path& path) {
-  for (Encoding e : {Encoding::Xml, Encoding::Classic, Encoding::Vrml97}) {
+  for (Encoding e : {Encoding::Xml, Encoding::Classic, Encoding::Vrml97, Encoding::Json}) {
     Diagnostics wd;
     std::string text = writeScene(scene, e, wd);
     if (e == Encoding::Vrml97 && hasImportExport(wd)) continue;

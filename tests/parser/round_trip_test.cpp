@@ -39,7 +39,10 @@ std::string firstErrors(const Diagnostics& d) {
 // The copy is read under a name in the original's folder so relative URLs (EXTERNPROTO, Inline)
 // resolve as they did for the original.
 std::string copyName(const fs::path& original, Encoding e) {
-  const char* ext = e == Encoding::Xml ? ".x3d" : e == Encoding::Classic ? ".x3dv" : ".wrl";
+  const char* ext = e == Encoding::Xml       ? ".x3d"
+                    : e == Encoding::Classic ? ".x3dv"
+                    : e == Encoding::Json    ? ".x3dj"
+                                             : ".wrl";
   return (original.parent_path() / (original.stem().string() + ".roundtrip" + ext)).string();
 }
 
@@ -68,7 +71,7 @@ void checkFile(const fs::path& path) {
   } else {
     REQUIRE_MESSAGE(original.ok(), firstErrors(original.diagnostics));
   }
-  for (Encoding e : {Encoding::Xml, Encoding::Classic, Encoding::Vrml97}) {
+  for (Encoding e : {Encoding::Xml, Encoding::Classic, Encoding::Vrml97, Encoding::Json}) {
     CAPTURE(encodingName(e));
     Diagnostics wd;
     std::string text = writeScene(original.scene, e, wd);
@@ -98,13 +101,13 @@ void checkFile(const fs::path& path) {
 
 }  // namespace
 
-TEST_CASE("every model in models/ round-trips through the three encodings") {
+TEST_CASE("every model in models/ round-trips through the four encodings") {
   std::vector<fs::path> files = modelFiles(hanim::test::sourceDir() / "models");
   CHECK(files.size() >= 5);
   for (const fs::path& p : files) checkFile(p);
 }
 
-TEST_CASE("every external model round-trips through the three encodings") {
+TEST_CASE("every external model round-trips through the four encodings") {
   if (!hanim::test::haveShared()) {
     MESSAGE("../shared is absent: skipped");
     return;
