@@ -8,6 +8,7 @@
 
 #include "anim/sample.h"
 #include "hanim/forward_kinematics.h"
+#include "ik/body_frame.h"
 #include "ik/dofs.h"
 #include "ik/fixed_points.h"
 #include "ik/model.h"
@@ -17,6 +18,7 @@ namespace hanim::cli {
 namespace demo_motion_detail {
 
 constexpr double kPi = std::numbers::pi;
+constexpr double kLift = 0.04;  // mid-swing ankle lift, in hip heights
 
 double smoothstep(double s) {
   s = std::clamp(s, 0.0, 1.0);
@@ -77,8 +79,10 @@ struct Gait {
   double hip = 0.40, knee = 0.75, shoulder = 0.30, elbow = 0.25;  // radians
 };
 
-anim::Track flexionTrack(const Humanoid& h, const Pose& rest, int joint,
+// Flexion turns about the figure's left axis (negative: the limb swings forward).
+anim::Track flexionTrack(const Humanoid& h, const Pose& rest, const ik::BodyFrame& body, int joint,
                          const std::function<double(double)>& angle) {
+  const Vec3 axis = ik::jointLocalAxis(h, rest, joint, body.left);
   anim::Track t;
   t.index = joint;
   t.targetName = h.joints[joint].name;
@@ -86,7 +90,7 @@ anim::Track flexionTrack(const Humanoid& h, const Pose& rest, int joint,
   for (int k = 0; k < keys; ++k) {
     const double u = static_cast<double>(k) / (keys - 1);
     t.keys.push_back(u);
-    t.rotations.push_back(rest.rotation[joint] * Quat(Eigen::AngleAxisd(angle(u), Vec3::UnitX())));
+    t.rotations.push_back(rest.rotation[joint] * Quat(Eigen::AngleAxisd(angle(u), axis)));
   }
   return t;
 }
@@ -119,6 +123,7 @@ DemoMotion makeDemoMotion(const Humanoid& h, const DemoOptions& options) {
   const ik::Effector rootCentre = ik::jointCentre(h, root);
   const double dt = 1.0 / options.fps;
   const Pose rest = restPose(h);
+  const ik::BodyFrame body = ik::bodyFrame(h, rest);
   auto footPoints = [&](const Pose& p) {
     std::vector<Vec3> v;
     for (const ik::Effector& e : {feet.left[0], feet.left[1], feet.right[0], feet.right[1]})
@@ -160,7 +165,9 @@ DemoMotion makeDemoMotion(const Humanoid& h, const DemoOptions& options) {
       sitFrames.push_back(rest);
       continue;
     }
-    solver.solve(current, tasks);
+    // Started from the blended posture, not the previous frame: straight legs at rest are
+    // singular for lowering the root, and the seated key pose's bent knees lead out of it.
+    solver.solve(blend(rest, seated, s), tasks);
     current = solver.pose();
     sitFrames.push_back(current);
   }
@@ -175,7 +182,7 @@ DemoMotion makeDemoMotion(const Humanoid& h, const DemoOptions& options) {
                      (ik::effectorPosition(h, seatedReached, *rWrist) -
                       ik::effectorPosition(h, seatedReached, *rElbow))
                          .norm();
-  out.reachTarget = shoulder + arm * Vec3(-0.15, 0.25, 0.75);
+  out.reachTarget = shoulder + arm * (-0.15 * body.left + 0.25 * body.up + 0.75 * body.forward);
   const Vec3 wrist0 = ik::effectorPosition(h, seatedReached, *rWrist);
   const int nReach = frameCount(1.0);
   std::vector<Pose> reachFrames;
@@ -222,7 +229,7 @@ DemoMotion makeDemoMotion(const Humanoid& h, const DemoOptions& options) {
   gait.timing.cycleInterval = cycle;
   gait.timing.loop = true;
   auto add = [&](int joint, std::function<double(double)> f) {
-    gait.tracks.push_back(flexionTrack(h, rest, joint, f));
+    gait.tracks.push_back(flexionTrack(h, rest, body, joint, f));
   };
   const auto c = [](double u) { return std::cos(2 * kPi * u); };
   // Flexed in the swing half [½, 1), and still bent late in the swing (a square root of the
@@ -247,7 +254,7 @@ DemoMotion makeDemoMotion(const Humanoid& h, const DemoOptions& options) {
   int support = -1;  // 0 left, 1 right
   Vec3 anchor = Vec3::Zero();
   const double ground = std::min(restFeet[0].y(), restFeet[2].y());
-  const double startZ = ik::effectorPosition(h, rest, rootCentre).z();
+  const Vec3 start = ik::effectorPosition(h, rest, rootCentre);
   Vec3 rootShift = Vec3::Zero();
   for (int i = 1; i < nWalk; ++i) {
     const double t = i * dt;
@@ -275,16 +282,20 @@ DemoMotion makeDemoMotion(const Humanoid& h, const DemoOptions& options) {
     out.stanceSlide =
         std::max(out.stanceSlide, (ik::effectorPosition(h, pose, ankle) - anchor).norm());
     // Foot clearance: the swing leg's knee bends a little more wherever its ankle would dip
-    // below its standing height (the root is lower than standing while the legs are apart).
+    // below its standing height plus a lift that peaks mid-swing (the root is lower than
+    // standing while the legs are apart, and straight-legged avatars would skim the floor).
     const ik::Effector& swingAnkle = want == 0 ? feet.right[0] : feet.left[0];
     const int swingKnee = want == 0 ? rKnee : lKnee;
-    const double clear = want == 0 ? restFeet[2].y() : restFeet[0].y();
+    const double swing = want == 0 ? 2 * u : 2 * u - 1;  // progress of the swing, 0 to 1
+    const double clear = (want == 0 ? restFeet[2].y() : restFeet[0].y()) +
+                         kLift * body.hipHeight * std::sin(kPi * swing);
+    const Vec3 kneeAxis = ik::jointLocalAxis(h, pose, swingKnee, body.left);
     for (int k = 0; k < 100 && ik::effectorPosition(h, pose, swingAnkle).y() < clear; ++k)
       pose.rotation[swingKnee] =
-          (pose.rotation[swingKnee] * Quat(Eigen::AngleAxisd(0.01, Vec3::UnitX()))).normalized();
+          (pose.rotation[swingKnee] * Quat(Eigen::AngleAxisd(0.01, kneeAxis))).normalized();
     append(pose);
   }
-  out.walkAdvance = ik::effectorPosition(h, pose, rootCentre).z() - startZ;
+  out.walkAdvance = (ik::effectorPosition(h, pose, rootCentre) - start).dot(body.forward);
   out.phases.push_back({"walk", walkStart, (out.frames.size() - 1) * dt});
 
   // The clip: one rotation track per joint that moves, the root's translation, keys per frame.

@@ -9,6 +9,7 @@
 // Clip with a rotation track per moving joint and a translation track for the root.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -21,9 +22,10 @@ namespace hanim::cli {
 
 struct DemoOptions {
   double fps = 30;
-  double seatHeight = 0.5;  // root centre height when seated (the course skeleton is ~1.75 m)
-  int steps = 4;            // walking steps (two per gait cycle)
-  double stepTime = 0.6;    // seconds per step
+  // Root centre height when seated; NaN: from the figure's knee height (ik::seatHeightFor).
+  double seatHeight = std::numeric_limits<double>::quiet_NaN();
+  int steps = 4;          // walking steps (two per gait cycle)
+  double stepTime = 0.6;  // seconds per step
 };
 
 struct DemoPhase {

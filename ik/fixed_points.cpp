@@ -1,5 +1,6 @@
 #include "ik/fixed_points.h"
 
+#include <cmath>
 #include <optional>
 
 #include "ik/dofs.h"
@@ -27,7 +28,27 @@ std::optional<Effector> firstOf(const Humanoid& h, std::initializer_list<std::st
   return std::nullopt;
 }
 
+// The solver's start: hips and knees a little flexed. Legs straight at rest (common in glTF
+// avatars) are singular for lowering the root: the knee's motion has no component along the
+// leg there, so a solver started from them may not find the bend at all.
+Pose bentLegs(const Humanoid& h, const Pose& pose, const BodyFrame& body) {
+  Pose p = pose;
+  for (auto [name, angle] : {std::pair{"l_hip", -0.15}, std::pair{"r_hip", -0.15},
+                             std::pair{"l_knee", 0.3}, std::pair{"r_knee", 0.3}}) {
+    const int j = resolveJoint(h, name);
+    if (j < 0) continue;
+    const Vec3 axis = jointLocalAxis(h, pose, j, body.left);
+    p.rotation[j] = (p.rotation[j] * Quat(Eigen::AngleAxisd(angle, axis))).normalized();
+  }
+  return p;
+}
+
 }  // namespace
+
+double seatHeightFor(const BodyFrame& body) {
+  const double thigh = body.hipHeight - body.kneeHeight;
+  return body.floor + body.kneeHeight - (body.hipHeight - body.rootHeight) + 0.1 * thigh;
+}
 
 SeatResult seatHumanoid(const Humanoid& h, Pose& pose, const SeatOptions& options) {
   SeatResult result;
@@ -48,22 +69,22 @@ SeatResult seatHumanoid(const Humanoid& h, Pose& pose, const SeatOptions& option
   for (const auto& e : {lAnkle, rAnkle, lFoot, rFoot})
     if (e) tasks.push_back(fixedPointTask(h, pose, *e, 1));
   const Effector rootCentre = jointCentre(h, root);
-  const Affine toWorld = h.enclosing * x3dTransform(pose.humanoid);
-  Vec3 seat = effectorPosition(h, pose, rootCentre) +
-              options.back * (toWorld.linear() * Vec3(0, 0, -1)).normalized();
-  seat.y() = options.seatHeight;
+  const BodyFrame body = bodyFrame(h, pose);
+  const double thigh = body.hipHeight - body.kneeHeight;
+  Vec3 seat = effectorPosition(h, pose, rootCentre) - options.back * thigh * body.forward;
+  seat.y() = std::isnan(options.seatHeight) ? seatHeightFor(body) : options.seatHeight;
   tasks.push_back(positionTask(rootCentre, seat, 1));
   const Pose start = pose;
 
   IkData data = makeIkData(model);
-  setPose(model, pose, data);
+  setPose(model, bentLegs(h, pose, body), data);
   result.lower = solve(model, tasks, data, options.solve);
   if (result.lower.status == IkStatus::InvalidInput) return result;
 
   // Stage 2: hold what stage 1 achieved (the root where it is now, the knees too), then hands.
   tasks.back() = fixedPointTask(h, data.pose, rootCentre, 1);
   for (const auto& k : {lKnee, rKnee}) tasks.push_back(fixedPointTask(h, data.pose, *k, 1));
-  const Vec3 up = (toWorld.linear() * Vec3::UnitY()).normalized();
+  const Vec3 up = body.up;
   tasks.push_back(
       positionTask(*lHand, effectorPosition(h, data.pose, *lKnee) + options.handAboveKnee * up, 2));
   tasks.push_back(

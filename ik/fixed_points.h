@@ -3,11 +3,13 @@
 // humanoid — the root lowered onto a seat, both feet planted, the hands brought to the knees.
 #pragma once
 
+#include <limits>
 #include <string_view>
 #include <vector>
 
 #include "hanim/humanoid.h"
 #include "hanim/pose.h"
+#include "ik/body_frame.h"
 #include "ik/solve.h"
 #include "ik/task.h"
 
@@ -20,8 +22,10 @@ std::vector<Task> fixedPointTasks(const Humanoid& h, const Pose& pose,
                                   std::vector<std::string>* missing = nullptr);
 
 struct SeatOptions {
-  double seatHeight = 0.5;      // world height (Y) of the root joint centre when seated
-  double back = 0.3;            // how far the root moves backward (the humanoid's −Z), metres
+  // World height (Y) of the root joint centre when seated; NaN: seatHeightFor(bodyFrame(…)).
+  double seatHeight = std::numeric_limits<double>::quiet_NaN();
+  // How far the root moves backward (against the figure's forward), in thigh lengths.
+  double back = 0.7;
   double handAboveKnee = 0.05;  // the hands' target: this far above the knee centre
   SolveOptions solve{.method = Method::Prioritized, .maxIterations = 1000, .restarts = 0};
 };
@@ -34,6 +38,10 @@ struct SeatResult {
            (hands.status == IkStatus::Reached || hands.status == IkStatus::Degraded);
   }
 };
+
+// The root height of a figure seated on a chair as high as its knees: thighs horizontal but
+// for a tenth of their length, whatever the figure's size.
+double seatHeightFor(const BodyFrame& body);
 
 // Seats the humanoid in `pose` (whole body plus root translation and rotation move). Feet are
 // the ankle (talocrural) and heel/midfoot (tarsometatarsal_2 / TALON, else the subtalar or

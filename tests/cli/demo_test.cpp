@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <numbers>
+#include <optional>
 
 #include "anim/sample.h"
 #include "anim/scene_animation.h"
@@ -31,49 +33,48 @@ struct DemoRun {
   std::string err;
 };
 
+DemoRun runDemo(const fs::path& input, const std::string& tag) {
+  DemoRun r;
+  // One folder per process and input: ctest runs the cases of this file in parallel processes.
+  r.dir = fs::temp_directory_path() / ("hanim_demo_test_" + tag + "_" + std::to_string(::getpid()));
+  fs::remove_all(r.dir);
+  const auto c = test::runHanim("demo " + test::shellQuote(input.string()) + " -o " +
+                                test::shellQuote(r.dir.string()) + " --json");
+  r.exitCode = c.exitCode;
+  r.err = c.err;
+  r.report = nlohmann::json::parse(c.out, nullptr, false);
+  return r;
+}
+
 const DemoRun& demoRun() {
-  static const DemoRun run = [] {
-    DemoRun r;
-    // One folder per process: ctest runs the cases of this file in parallel processes.
-    r.dir = fs::temp_directory_path() / ("hanim_demo_test_" + std::to_string(::getpid()));
-    fs::remove_all(r.dir);
-    const auto c = test::runHanim(
-        "demo " + test::shellQuote((test::sourceDir() / "models/course_skeleton.x3d").string()) +
-        " -o " + test::shellQuote(r.dir.string()) + " --json");
-    r.exitCode = c.exitCode;
-    r.err = c.err;
-    r.report = nlohmann::json::parse(c.out, nullptr, false);
-    return r;
-  }();
+  static const DemoRun run = runDemo(test::sourceDir() / "models/course_skeleton.x3d", "course");
   return run;
 }
 
-ik::Effector effector(const Humanoid& h, const char* name) {
-  auto e = ik::findEffector(h, name);
-  REQUIRE_MESSAGE(e, name);
+std::optional<ik::Effector> firstEffector(const Humanoid& h,
+                                          std::initializer_list<const char*> names) {
+  for (const char* n : names)
+    if (auto e = ik::findEffector(h, n)) return e;
+  return std::nullopt;
+}
+
+ik::Effector effector(const Humanoid& h, std::initializer_list<const char*> names) {
+  auto e = firstEffector(h, names);
+  REQUIRE_MESSAGE(e, *names.begin());
   return *e;
 }
 
-}  // namespace
-
-TEST_CASE("hanim demo writes demo.x3d, demo.html and the X_ITE files into the folder") {
-  const DemoRun& r = demoRun();
-  INFO(r.err);
-  REQUIRE(r.exitCode == 0);
-  REQUIRE(r.report.is_object());
-  CHECK(fs::exists(r.dir / "demo.x3d"));
-  CHECK(fs::exists(r.dir / "demo.html"));
-  CHECK(fs::exists(r.dir / "x_ite" / "x_ite.min.js"));
-  // demo.png too when the CLI was built with the viewer (it says so in "files").
-  for (const auto& f : r.report["files"]) CHECK_MESSAGE(fs::exists(f.get<std::string>()), f);
-  // A second run does not overwrite without --force.
-  const auto again = test::runHanim("demo -o " + test::shellQuote(r.dir.string()));
-  CHECK(again.exitCode == 1);
-  CHECK(again.err.find("--force") != std::string::npos);
+// The angle (degrees) between a and the horizontal plane.
+double degreesFromHorizontal(const Vec3& a) {
+  return std::asin(std::fabs(a.normalized().y())) * 180 / std::numbers::pi;
 }
 
-TEST_CASE("the demo animation, read back from demo.x3d, keeps its promises") {
-  const DemoRun& r = demoRun();
+// What demo.x3d must show, whatever the figure: the feet planted while sitting, reaching and
+// standing up (between frames too); seated with the thighs near horizontal; the right hand on
+// the reported target; a walk whose support foot does not slide, with the feet taking turns,
+// nothing below the floor, and the root moving the way the feet point.
+void checkDemoPromises(const DemoRun& r) {
+  INFO(r.err);
   REQUIRE(r.exitCode == 0);
   parser::ReadResult file = parser::readScene((r.dir / "demo.x3d").string());
   REQUIRE(file.ok());
@@ -90,9 +91,11 @@ TEST_CASE("the demo animation, read back from demo.x3d, keeps its promises") {
   REQUIRE(phase.count("sit") == 1);
   REQUIRE(phase.count("walk") == 1);
 
-  const ik::Effector feet[] = {effector(h, "l_talocrural"), effector(h, "r_talocrural"),
-                               effector(h, "l_tarsometatarsal_2"),
-                               effector(h, "r_tarsometatarsal_2")};
+  const char* const lHeel[] = {"l_tarsometatarsal_2", "l_subtalar", "l_metatarsophalangeal_2"};
+  const char* const rHeel[] = {"r_tarsometatarsal_2", "r_subtalar", "r_metatarsophalangeal_2"};
+  const ik::Effector feet[] = {effector(h, {"l_talocrural"}), effector(h, {"r_talocrural"}),
+                               effector(h, {lHeel[0], lHeel[1], lHeel[2]}),
+                               effector(h, {rHeel[0], rHeel[1], rHeel[2]})};
   const ik::Effector root = ik::jointCentre(h, 0);
   const Pose rest = restPose(h);
   auto at = [&](double t) {
@@ -119,14 +122,22 @@ TEST_CASE("the demo animation, read back from demo.x3d, keeps its promises") {
   CHECK(frameDrift < 0.0005);  // IK holds them at every frame...
   CHECK(drift < 0.005);        // ...and interpolating between frames keeps them close
 
-  // Seated: the root centre is down at the seat height (0.5 m, from 0.824 m standing).
-  const Vec3 seated = ik::effectorPosition(h, at(phase["sit"].second), root);
-  CHECK(seated.y() == doctest::Approx(0.5).epsilon(0.01));
+  // Seated: the thighs within 15° of horizontal, the root well below its standing height.
+  const Pose seated = at(phase["sit"].second);
+  for (auto [hip, knee] : {std::pair{"l_hip", "l_knee"}, std::pair{"r_hip", "r_knee"}}) {
+    const Vec3 thigh = ik::effectorPosition(h, seated, effector(h, {knee})) -
+                       ik::effectorPosition(h, seated, effector(h, {hip}));
+    CAPTURE(std::string(hip));
+    CHECK(degreesFromHorizontal(thigh) < 15);
+  }
+  const double standing = ik::effectorPosition(h, rest, root).y();
+  const double floor = ik::effectorPosition(h, rest, feet[2]).y();
+  CHECK(ik::effectorPosition(h, seated, root).y() - floor < 0.75 * (standing - floor));
 
   // The right hand on the target at the end of the reach.
   const auto& tj = r.report["reach_target"];
   const Vec3 target(tj[0], tj[1], tj[2]);
-  const Vec3 hand = ik::effectorPosition(h, at(phase["reach"].second), effector(h, "r_wrist"));
+  const Vec3 hand = ik::effectorPosition(h, at(phase["reach"].second), effector(h, {"r_wrist"}));
   CHECK((hand - target).norm() < 0.005);
 
   // Walking: a foot is on the ground when its ankle is low and keeps its height from one frame
@@ -140,15 +151,18 @@ TEST_CASE("the demo animation, read back from demo.x3d, keeps its promises") {
     ankles.push_back({ik::effectorPosition(h, p, feet[0]), ik::effectorPosition(h, p, feet[1])});
     for (int f = 0; f < 2; ++f) ground[f] = std::min(ground[f], ankles.back()[f].y());
   }
+  double top = floor;
+  for (int j = 0; j < h.jointCount(); ++j)
+    top = std::max(top, ik::effectorPosition(h, rest, ik::jointCentre(h, j)).y());
+  const double height = top - floor;
   double slide = 0;
   int planted[2] = {0, 0};  // frame pairs in which the foot is on the ground
   for (std::size_t i = 1; i < ankles.size(); ++i)
     for (int f = 0; f < 2; ++f) {
       const Vec3& a = ankles[i - 1][f];
       const Vec3& b = ankles[i][f];
-      const double standing = ik::effectorPosition(h, rest, feet[f]).y();
-      const bool down =
-          a.y() < standing + 0.03 && b.y() < standing + 0.03 && std::fabs(a.y() - b.y()) < 0.0001;
+      const double up = ik::effectorPosition(h, rest, feet[f]).y() + 0.02 * height;
+      const bool down = a.y() < up && b.y() < up && std::fabs(a.y() - b.y()) < 0.0001;
       if (!down) continue;
       ++planted[f];
       slide = std::max(slide, (b - a).norm());
@@ -161,9 +175,55 @@ TEST_CASE("the demo animation, read back from demo.x3d, keeps its promises") {
   CHECK(ground[1] > ik::effectorPosition(h, rest, feet[3]).y());
   CHECK(planted[0] >= 10);
   CHECK(planted[1] >= 10);
-  const double advance =
-      ik::effectorPosition(h, at(w1), root).z() - ik::effectorPosition(h, at(w0), root).z();
-  CHECK(advance > 1.0);
+  // Forward is where the left foot points: from the ankle to the midfoot or toe joint.
+  Vec3 forward = ik::effectorPosition(h, rest, feet[2]) - ik::effectorPosition(h, rest, feet[0]);
+  forward.y() = 0;
+  forward.normalize();
+  const Vec3 moved = ik::effectorPosition(h, at(w1), root) - ik::effectorPosition(h, at(w0), root);
+  MESSAGE("the root moved " << moved.transpose() << " while walking; forward "
+                            << forward.transpose());
+  CHECK(moved.dot(forward) > 0.5 * height);
+  CHECK(moved.dot(forward) > 0.9 * moved.norm());
+}
+
+bool haveGltfCorpus() {
+  return fs::exists(test::sharedDir() / "models" / "external-gltf" / "Godette_vrm_v4.vrm");
+}
+
+}  // namespace
+
+TEST_CASE("hanim demo writes demo.x3d, demo.html and the X_ITE files into the folder") {
+  const DemoRun& r = demoRun();
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  REQUIRE(r.report.is_object());
+  CHECK(fs::exists(r.dir / "demo.x3d"));
+  CHECK(fs::exists(r.dir / "demo.html"));
+  CHECK(fs::exists(r.dir / "x_ite" / "x_ite.min.js"));
+  // demo.png too when the CLI was built with the viewer (it says so in "files").
+  for (const auto& f : r.report["files"]) CHECK_MESSAGE(fs::exists(f.get<std::string>()), f);
+  // A second run does not overwrite without --force.
+  const auto again = test::runHanim("demo -o " + test::shellQuote(r.dir.string()));
+  CHECK(again.exitCode == 1);
+  CHECK(again.err.find("--force") != std::string::npos);
+}
+
+TEST_CASE("the demo animation, read back from demo.x3d, keeps its promises") {
+  checkDemoPromises(demoRun());
+}
+
+// VRM 0.x avatars face −Z, VRM 1.0 ones +Z; both are smaller or larger than the course
+// skeleton and stand with straight legs.
+TEST_CASE("hanim demo on VRM 0.x and 1.0 avatars keeps the same promises") {
+  if (!haveGltfCorpus()) {
+    MESSAGE("skipped: ../shared/models/external-gltf is absent");
+    return;
+  }
+  const fs::path corpus = test::sharedDir() / "models" / "external-gltf";
+  for (std::string name : {"Godette_vrm_v4.vrm", "VRMC_vrm_expressions_isBinary_Overrides.vrm"}) {
+    CAPTURE(name);
+    checkDemoPromises(runDemo(corpus / name, "vrm"));
+  }
 }
 
 TEST_CASE("X_ITE loads demo.x3d without a message") {
