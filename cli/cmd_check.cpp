@@ -30,6 +30,21 @@ const char* severityName(parser::Severity s) {
   return "error";
 }
 
+nlohmann::json recognitionJson(const HAnimRecognition& r) {
+  nlohmann::json j = {{"kind", hanimKindName(r.kind)},
+                      {"rule", hanimRuleName(r.rule)},
+                      {"text", describeRecognition(r)}};
+  if (r.proto) j["proto"] = r.proto->name;
+  if (r.rule == HAnimRule::ProtoInterface) j["fields"] = r.fields;
+  return j;
+}
+
+std::string lowerKind(HAnimKind k) {
+  std::string s(hanimKindName(k));
+  if (!s.empty()) s[0] = static_cast<char>(s[0] - 'A' + 'a');
+  return s;
+}
+
 // Builder diagnostics the checks report themselves, per joint and with their own severity.
 const std::unordered_set<std::string> kCoveredByChecks = {"duplicate-joint-name",
                                                           "joints-field-filled"};
@@ -78,6 +93,10 @@ int run(const Opts& o) {
         jh["segments"] = r.segments;
         jh["sites"] = r.sites;
         jh["skin_vertices"] = r.skinVertices;
+        jh["recognised_by"] = recognitionJson(r.recognition);
+        nlohmann::json parts = nlohmann::json::array();
+        for (const HAnimRecognition& p : r.partRecognitions) parts.push_back(recognitionJson(p));
+        jh["part_protos"] = parts;
         nlohmann::json fs = nlohmann::json::array();
         for (std::size_t i = 0; i < r.findings.size(); ++i) {
           const Finding& f = r.findings[i];
@@ -95,6 +114,11 @@ int run(const Opts& o) {
       } else {
         for (const parser::Diagnostic& d : diags.all())
           std::cout << format(d) << " [" << d.code << "]\n";
+        const std::string who = file + ": humanoid '" + r.name + "': ";
+        std::cout << who << "recognised as " << describeRecognition(r.recognition) << '\n';
+        for (const HAnimRecognition& p : r.partRecognitions)
+          std::cout << who << lowerKind(p.kind) << "s recognised as " << describeRecognition(p)
+                    << '\n';
         std::cout << file << ": humanoid '" << r.name << "': declared LOA " << r.declaredLoa
                   << ", actual LOA " << r.actualLoa << "; " << r.joints << " joints ("
                   << r.standardJoints << " standard, " << r.nonStandardJoints << " non-standard, "

@@ -430,9 +430,28 @@ int actualLoa(const Humanoid& h) {
   return best;
 }
 
+namespace {
+
+void recordRecognition(const Humanoid& h, HumanoidReport& r) {
+  if (h.origin.node) r.recognition = recogniseHAnim(*h.origin.node);
+  std::vector<const parser::ProtoDecl*> seen;
+  auto add = [&](const Origin& o) {
+    if (!o.node || !o.node->proto || std::ranges::count(seen, o.node->proto)) return;
+    seen.push_back(o.node->proto);
+    r.partRecognitions.push_back(recogniseHAnim(*o.node));
+  };
+  for (const Joint& j : h.joints) add(j.origin);
+  for (const Segment& s : h.segments) add(s.origin);
+  for (const Site& s : h.sites) add(s.origin);
+  for (const Displacer& d : h.displacers) add(d.origin);
+}
+
+}  // namespace
+
 HumanoidReport checkHumanoid(const Humanoid& h, const parser::Scene* scene) {
   HumanoidReport r;
   Checker(h, scene, r).run();
+  recordRecognition(h, r);
   return r;
 }
 

@@ -62,6 +62,10 @@ struct HumanoidReport {
   int joints = 0, standardJoints = 0, nonStandardJoints = 0, listedJoints = 0;
   int segments = 0, sites = 0, skinVertices = 0;
   std::vector<Finding> findings;
+  HAnimRecognition recognition;  // which rule made the node a humanoid (node_kind.h)
+  // The PROTOs its joints, segments, sites and displacers are instances of, one entry per
+  // PROTO in tree order, with the rule that recognised each.
+  std::vector<HAnimRecognition> partRecognitions;
 
   int count(parser::Severity s) const;
   const Finding* find(const std::string& code, const std::string& subject = {}) const;

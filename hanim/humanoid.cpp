@@ -346,17 +346,6 @@ void findHumanoids(const NodePtr& node, const Affine& m, std::unordered_set<cons
 
 }  // namespace
 
-HAnimKind hanimKind(const parser::Node& node) {
-  std::string_view t = node.type;
-  if (t.starts_with("HAnim")) t.remove_prefix(5);
-  if (t == "Humanoid") return HAnimKind::Humanoid;
-  if (t == "Joint") return HAnimKind::Joint;
-  if (t == "Segment") return HAnimKind::Segment;
-  if (t == "Site") return HAnimKind::Site;
-  if (t == "Displacer") return HAnimKind::Displacer;
-  return HAnimKind::None;
-}
-
 int Humanoid::findJoint(std::string_view nameOrStandard) const {
   for (int i = 0; i < jointCount(); ++i)
     if (joints[i].name == nameOrStandard) return i;

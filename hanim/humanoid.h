@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "hanim/node_kind.h"
 #include "hanim/transform.h"
 #include "parser/diagnostic.h"
 #include "parser/scene.h"
@@ -114,8 +115,10 @@ struct Humanoid {
 };
 
 // Every humanoid in the scene, in document order: X3D HAnimHumanoid, un-prefixed Humanoid, and
-// VRML97 H-Anim 1.1/200x PROTO instances (Humanoid, HAnimHumanoid, whatever body the PROTO
-// has). Fields not given fall back to the PROTO interface default, then the X3D default.
+// H-Anim 1.1/200x PROTO instances in any encoding, recognised by the PROTO's name or by its
+// interface whatever it is called (node_kind.h; whatever body the PROTO has). Joints, segments,
+// sites and displacers are recognised by the same rules. Fields not given fall back to the
+// PROTO interface default, then the X3D default.
 // Diagnostics: "no-humanoid" (warning), "joint-reused" (error: a joint reached twice via
 // USE under two parents), and warnings "duplicate-joint-name", "joints-field-filled",
 // "joint-outside-skeleton", "joints-field-not-joint", "segment-outside-skeleton",
@@ -123,10 +126,5 @@ struct Humanoid {
 Result<std::vector<Humanoid>> buildHumanoids(const parser::Scene& scene);
 // The first humanoid (an empty one plus an error "no-humanoid" when there is none).
 Result<Humanoid> buildHumanoid(const parser::Scene& scene);
-
-// The node kinds this builder recognises, from the type name as written (`HAnim` prefix
-// optional), whatever the node is: built-in, PROTO instance or unknown.
-enum class HAnimKind : std::uint8_t { None, Humanoid, Joint, Segment, Site, Displacer };
-HAnimKind hanimKind(const parser::Node& node);
 
 }  // namespace hanim

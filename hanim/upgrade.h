@@ -1,8 +1,9 @@
 // Upgrading old humanoids to native X3D 4.0 HAnim nodes (`hanim upgrade`). Rewrites a scene in
 // place, in this order:
 //   1. PROTO instances of H-Anim 1.1 / 200x (Humanoid, Joint, Segment, Site, Displacer, with or
-//      without the `HAnim` prefix, whatever their body: hanimKind(), plus a `name` field in the
-//      interface) become HAnimHumanoid / HAnimJoint / HAnimSegment / HAnimSite / HAnimDisplacer.
+//      without the `HAnim` prefix and with a `name` field, or any PROTO with the H-Anim
+//      interface, whatever its body: recogniseHAnimProto() in node_kind.h) become
+//      HAnimHumanoid / HAnimJoint / HAnimSegment / HAnimSite / HAnimDisplacer.
 //      Every field given, and every PROTO default that differs from the X3D default, is carried
 //      over: `humanoidBody` -> `skeleton`, `humanoidVersion` -> an `info` entry
 //      "humanoidVersion=…"; values are retyped where X3D spells them differently (MFFloat

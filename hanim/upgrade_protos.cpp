@@ -37,15 +37,15 @@ const char* nativeName(HAnimKind k) {
   return "";
 }
 
-HAnimKind kindOfName(const std::string& name) {
+// An H-Anim PROTO, by its name or its interface (node_kind.h).
+HAnimKind protoKind(const ProtoDecl& d) { return recogniseHAnimProto(d).kind; }
+bool isHAnimDecl(const ProtoDecl& d) { return protoKind(d) != HAnimKind::None; }
+
+// Named like an H-Anim node (`HAnim` prefix optional), whatever its interface.
+bool namedLikeHAnim(const std::string& name) {
   Node probe;
   probe.type = name;
-  return hanimKind(probe);
-}
-
-// An H-Anim PROTO: named like one and, as every H-Anim node has, with a `name` field.
-bool isHAnimDecl(const ProtoDecl& d) {
-  return kindOfName(d.name) != HAnimKind::None && d.findField("name") != nullptr;
+  return hanimKind(probe) != HAnimKind::None;
 }
 
 // The X3D field of that exact name (not set_X / X_changed) that holds a value.
@@ -170,7 +170,7 @@ class Converter {
   }
 
   void convert(Node& n, const ProtoDecl& decl) {
-    const HAnimKind kind = kindOfName(decl.name);
+    const HAnimKind kind = protoKind(decl);
     const std::string native = nativeName(kind);
     const parser::NodeTypeInfo* info = parser::findNodeType(native);
     if (!info) return;
@@ -371,7 +371,7 @@ class Converter {
       }
       if (&b == &scene_.body) {
         report_.protosKept.push_back(d.name);
-        if (kindOfName(d.name) != HAnimKind::None && !isHAnimDecl(d))
+        if (namedLikeHAnim(d.name) && !isHAnimDecl(d))
           diags_.warning("proto-not-hanim", scene_.sourcePath, d.loc,
                          "PROTO " + d.name +
                              " is named like an H-Anim node but has no 'name' field; kept as "

@@ -121,7 +121,9 @@ TEST_SUITE("hanim") {
                         decl("jointAxis", FieldType::SFString, {}, {"X"})};
     auto humanoid = std::make_shared<parser::ProtoDecl>();
     humanoid->name = "Humanoid";
-    humanoid->interface = {decl("version", FieldType::SFString, {}, {"1.1"}),
+    // A `name` field, as every H-Anim PROTO has: named Humanoid without one is not H-Anim.
+    humanoid->interface = {decl("name", FieldType::SFString, {}, {""}),
+                           decl("version", FieldType::SFString, {}, {"1.1"}),
                            decl("translation", FieldType::SFVec3f, {0, 0, 0})};
     N j2 = N("Joint").def("RARM_ELBOW").vec("center", 0, 1.2, 0);
     j2.node->proto = joint.get();
