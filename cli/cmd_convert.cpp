@@ -46,17 +46,18 @@ void addConvertCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand(
       "convert",
-      "Rewrite a scene as X3D XML, X3D classic or VRML97 (by OUT's extension), or its humanoid "
-      "as glTF 2.0 / VRM 1.0 (.glb, .gltf, .vrm)");
+      "Rewrite a scene as X3D XML, X3D classic, VRML97 or X3D JSON (by OUT's extension), or its "
+      "humanoid as glTF 2.0 / VRM 1.0 (.glb, .gltf, .vrm)");
   cmd->footer(
       "Lossless, except that an X3D header gets the COMPONENT statements its nodes need and\n"
       "neither its profile nor a statement provides (a note names each one added).\n"
       "A .glb / .gltf / .vrm OUT is `hanim export IN -o OUT` (see `hanim export --help`).");
   cmd->add_option("IN", opts->in, "Input file (- for stdin)")->required();
-  cmd->add_option("OUT", opts->out.path,
-                  "Output file (.x3d .x3dv .wrl; - for stdout with --to; .glb .gltf .vrm)")
+  cmd->add_option(
+         "OUT", opts->out.path,
+         "Output file (.x3d .x3dv .wrl .x3dj .json; - for stdout with --to; .glb .gltf .vrm)")
       ->required();
-  cmd->add_option("--to", opts->to, "Output encoding: x3d, x3dv or wrl");
+  cmd->add_option("--to", opts->to, "Output encoding: x3d, x3dv, wrl or x3dj");
   addForceFlag(cmd, opts->out);
   cmd->callback([opts, &exitCode] { exitCode = run(*opts); });
 }

@@ -57,13 +57,14 @@ std::optional<parser::Encoding> outputEncoding(const std::string& path, const st
   if (!to.empty()) {
     auto enc = parser::encodingFromExtension("x." + to);
     if (!enc)
-      err << "hanim " << verb << ": error: --to must be x3d, x3dv or wrl, not '" << to << "'\n";
+      err << "hanim " << verb << ": error: --to must be x3d, x3dv, wrl or x3dj, not '" << to
+          << "'\n";
     return enc;
   }
   auto enc = parser::encodingFromExtension(path);
   if (!enc)
     err << "hanim " << verb << ": error: cannot tell the output encoding from '" << path
-        << "': use a .x3d, .x3dv or .wrl name, or --to\n";
+        << "': use a .x3d, .x3dv, .wrl or .x3dj name, or --to\n";
   return enc;
 }
 

@@ -73,7 +73,9 @@ TEST_CASE("a file that is neither VRML nor X3D is reported at 1:1") {
   REQUIRE(d);
   CHECK(d->loc.line == 1);
   CHECK(d->loc.column == 1);
-  CHECK(readSceneFromMemory("{\"X3D\": {}}", "a.x3dj").diagnostics.find("json-encoding"));
+  // JSON that is not X3D JSON (glTF has "asset" at the top).
+  CHECK(readSceneFromMemory("{\"asset\": {\"version\": \"2.0\"}}", "a.json")
+            .diagnostics.find("not-x3d"));
   CHECK(readSceneFromMemory("\xff\xfe#\0X\0", "u16.x3dv").diagnostics.find("utf16"));
 }
 
