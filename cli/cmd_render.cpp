@@ -119,8 +119,9 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
                   "first Viewpoint); default front");
   cmd->add_flag("--skeleton", opts->skeleton,
                 "Draw the skeleton (joint spheres, bones, sites) over the geometry");
-  cmd->add_option("--time", opts->time,
-                  "Seconds since the clips' start (TimeSensor rules); default: the authored pose");
+  cmd->add_option(
+      "--time", opts->time,
+      "Seconds since the clips' start, as hanim sample --time; default: the authored pose");
   cmd->add_option("--clip", opts->clip,
                   "Only this clip (a TimeSensor DEF or HAnimMotion name; see hanim info); "
                   "default: every enabled clip");

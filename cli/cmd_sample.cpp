@@ -120,7 +120,8 @@ void addSampleCommand(CLI::App& app, int& exitCode) {
                   "Only this clip (a TimeSensor DEF or HAnimMotion name; see hanim info); "
                   "default: every enabled clip, in file order");
   cmd->add_option("--time", opts->time,
-                  "Seconds since the clips' start (TimeSensor rules: loop, cycleInterval)")
+                  "Seconds since the clips' start, as a browser plays a started TimeSensor "
+                  "(loop, cycleInterval; a stopTime before the start is ignored)")
       ->required();
   cmd->add_option("--space", opts->space, "Positions in world or humanoid space (default world)");
   cmd->add_flag("--json", opts->json, "Machine-readable output");

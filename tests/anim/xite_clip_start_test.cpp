@@ -1,9 +1,9 @@
-// Clips a TouchSensor starts, sampled as X_ITE plays them. nancy_h-anim.wrl's TimeSensors have
-// `startTime -1 stopTime 0` (instants of 1970), so a browser plays them only once a TouchSensor
-// sets startTime to now; the stopTime, then before the start, is ignored and the looping clips
-// run on. web/xite/inspect.js --start DEF starts one the same way (startTime = the browser's
-// time) and --field reports each driven joint's rotation / translation at T seconds after it.
-// Skipped when ../shared or node / web/xite/node_modules is missing.
+// Clips a TouchSensor starts, sampled as X_ITE plays them. The TimeSensors of nancy_h-anim.wrl
+// and gunner.wrl have `startTime -1 stopTime 0` (instants of 1970), so a browser plays them only
+// once a TouchSensor sets startTime to now; the stopTime, then before the start, is ignored and the
+// looping clips run on. web/xite/inspect.js --start DEF starts one the same way (startTime = the
+// browser's time) and --field reports each driven joint's rotation / translation at T seconds after
+// it. Skipped when ../shared or node / web/xite/node_modules is missing.
 //
 // Tolerance 1e-5 rad and 1e-5 m: X_ITE holds keys, keyValues and fraction_changed as float32
 // (relative error ~6e-8), which moves these joints by under 1e-6 rad (6.8e-7 at worst on
@@ -70,7 +70,7 @@ int compareClip(const Humanoid& h, const Clip& clip, const std::vector<double>& 
     Pose p = restPose(h);
     const TimeSensorState s = sampleClip(h, clip, times[i], p);
     REQUIRE(s.started);
-    CHECK(s.active);  // both clips loop: still running after a cycle
+    CHECK(s.active == (clip.timing.loop || times[i] < clip.timing.cycleInterval));
     double worstAngle = 0, worstMetres = 0;
     for (const Driven& d : driven) {
       INFO(d.spec);
@@ -98,7 +98,7 @@ int compareClip(const Humanoid& h, const Clip& clip, const std::vector<double>& 
 }  // namespace
 
 TEST_SUITE("anim") {
-  TEST_CASE("Clips started as a TouchSensor starts them agree with X_ITE (nancy Run, Walk)") {
+  TEST_CASE("Clips started as a TouchSensor starts them agree with X_ITE (nancy, gunner)") {
     if (!test::haveShared()) {
       MESSAGE("../shared/models/external is absent: skipped");
       return;
@@ -107,32 +107,38 @@ TEST_SUITE("anim") {
       MESSAGE("node or web/xite/node_modules is missing (run scripts/setup-web): skipped");
       return;
     }
-    const std::string file = test::external("freewrl/nancy_h-anim.wrl").string();
-    parser::ReadResult r = parser::readScene(file);
-    REQUIRE(r.ok());
-    Result<std::vector<Humanoid>> hs = buildHumanoids(r.scene);
-    REQUIRE(hs.value.size() == 1);
-    const Humanoid& h = hs.value[0];
-    Result<std::vector<Clip>> clips = extractClips(r.scene, h);
-    // Run cycles in 1 s, Walk in 2 s: each list has times inside the first cycle and past it,
-    // none at a cycle boundary (X_ITE sends 0 there where the standard says 1).
-    const std::vector<std::pair<std::string, std::vector<double>>> cases = {
-        {"Run_Time", {0.3, 0.75, 1.3, 2.45}},
-        {"Walk_Time", {0.3, 1.0, 1.3, 2.6}},
+    // Run cycles in 1 s, Walk and gunner's wave in 2 s: each list has times inside the first
+    // cycle and past it, none at a cycle boundary (X_ITE sends 0 there where the standard says 1).
+    // The wave has loop FALSE: after 2 s it holds fraction 1.
+    struct Case {
+      std::string file, clip;
+      std::vector<double> times;
     };
-    for (const auto& [name, times] : cases) {
-      INFO(name);
-      const int c = findClip(clips.value, name);
+    const std::vector<Case> cases = {
+        {"freewrl/nancy_h-anim.wrl", "Run_Time", {0.3, 0.75, 1.3, 2.45}},
+        {"freewrl/nancy_h-anim.wrl", "Walk_Time", {0.3, 1.0, 1.3, 2.6}},
+        {"freewrl/gunner.wrl", "gunner_wave_time", {0.3, 1.0, 1.3, 2.6}},
+    };
+    for (const Case& k : cases) {
+      INFO(k.file << " " << k.clip);
+      const std::string file = test::external(k.file).string();
+      parser::ReadResult r = parser::readScene(file);
+      REQUIRE(r.ok());
+      Result<std::vector<Humanoid>> hs = buildHumanoids(r.scene);
+      REQUIRE(hs.value.size() == 1);
+      const Humanoid& h = hs.value[0];
+      Result<std::vector<Clip>> clips = extractClips(r.scene, h);
+      const int c = findClip(clips.value, k.clip);
       REQUIRE(c >= 0);
       const Clip& clip = clips.value[static_cast<std::size_t>(c)];
-      CHECK(clip.timing.startTime == -1);  // the case this test is about
+      CHECK(clip.timing.startTime == -1);  // the case this test is about: a start in 1970
       CHECK(clip.timing.stopTime == 0);
       test::XiteRunOptions options;
-      options.start = {name};
+      options.start = {k.clip};
       for (const Driven& d : drivenFields(h, clip)) options.fields.push_back(d.spec);
-      const std::vector<nlohmann::json> xite = test::runXiteInspect({file}, times, options);
+      const std::vector<nlohmann::json> xite = test::runXiteInspect({file}, k.times, options);
       REQUIRE(xite.size() == 1);
-      CHECK(compareClip(h, clip, times, xite[0]) > 0);
+      CHECK(compareClip(h, clip, k.times, xite[0]) > 0);
     }
   }
 
