@@ -63,6 +63,7 @@ int compareClip(const Humanoid& h, const Clip& clip, const std::vector<double>& 
   REQUIRE(xite.is_object());
   REQUIRE(xite.value("ok", false));
   CHECK(xite["errors"].empty());
+  CHECK_FALSE(xite.contains("notStarted"));  // the sensor was found and started
   REQUIRE(xite["poses"].size() == times.size());
   int compared = 0;
   for (std::size_t i = 0; i < times.size(); ++i) {

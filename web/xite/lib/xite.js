@@ -581,7 +581,7 @@ async function inspectFile(browser, file, options = {}) {
       const sensors = collectTimeSensors(scene);
       restartRunningSensors(browser, sensors, t0Ms);
       const notStarted = startSensorsByName(browser, scene, options.start ?? [], t0Ms);
-      if (notStarted.length) result.errors.push(`--start: no TimeSensor named ${notStarted.join(", ")}`);
+      if (notStarted.length) result.notStarted = notStarted; // not in this file (or no TimeSensor)
       const fieldSpecs = options.fields ?? [];
       const order = times.map((t, i) => [t, i]).sort((a, b) => a[0] - b[0]);
       const poses = new Array(times.length);

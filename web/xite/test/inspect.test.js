@@ -74,6 +74,16 @@ const animFile = header(`
 <ROUTE fromNode='Clock' fromField='fraction_changed' toNode='Turn' toField='set_fraction'/>
 <ROUTE fromNode='Turn' fromField='value_changed' toNode='J0' toField='set_rotation'/>`);
 
+// The same turn, but its TimeSensor waits for a TouchSensor (startTime and stopTime in 1970):
+// without --start it never runs; `--start Touched` sets startTime to now, the stopTime 0, now
+// before the start, is ignored, and the loop runs: J0's angle is again 90°·fract(T/2).
+const touchFile = header(`
+<Transform DEF='Turned'/>
+<TimeSensor DEF='Touched' cycleInterval='2' loop='true' startTime='-1' stopTime='0'/>
+<OrientationInterpolator DEF='Turn' key='0 1' keyValue='0 0 1 0  0 0 1 ${HALF_PI}'/>
+<ROUTE fromNode='Touched' fromField='fraction_changed' toNode='Turn' toField='set_fraction'/>
+<ROUTE fromNode='Turn' fromField='value_changed' toNode='Turned' toField='set_rotation'/>`);
+
 const TIMES = [1.5, 0.5];
 
 let tmp;
@@ -99,11 +109,13 @@ before(() => {
     "web/xite/node_modules is missing: run scripts/setup (or scripts/setup-web) first",
   );
   tmp = fs.mkdtempSync(path.join(os.tmpdir(), "hanim-xite-test-"));
-  for (const [name, text] of Object.entries({ static: staticFile, unknown: unknownNodeFile, anim: animFile })) {
+  for (const [name, text] of Object.entries({ static: staticFile, unknown: unknownNodeFile, anim: animFile, touch: touchFile })) {
     files[name] = path.join(tmp, `${name}.x3d`);
     fs.writeFileSync(files[name], text);
   }
-  const args = [cli, "--xml", ...TIMES.flatMap((t) => ["--time", String(t)]), files.static, files.unknown, files.anim];
+  const args = [cli, "--xml", ...TIMES.flatMap((t) => ["--time", String(t)])];
+  args.push("--start", "Touched", "--field", "Turned.rotation", "--field", "Nobody.rotation");
+  args.push(files.static, files.unknown, files.anim, files.touch);
   if (fs.existsSync(humanoid1)) args.push(humanoid1);
   run = spawnSync(process.execPath, args, { encoding: "utf8", maxBuffer: 256 << 20, timeout: 300_000 });
   assert.equal(run.error, undefined, `inspect.js did not run: ${run.error}`);
@@ -120,7 +132,7 @@ after(() => {
 });
 
 test("one JSON object per file, all loaded", () => {
-  const expected = 3 + (fs.existsSync(humanoid1) ? 1 : 0);
+  const expected = 4 + (fs.existsSync(humanoid1) ? 1 : 0);
   assert.equal(Object.keys(results).length, expected, `stdout: ${run.stdout.slice(0, 500)}\nstderr: ${run.stderr}`);
   assert.equal(run.status, 0, run.stderr);
   for (const r of Object.values(results)) assert.equal(r.ok, true, r.file);
@@ -194,6 +206,23 @@ test("animation: authored pose, then the interpolated pose at each --time", () =
     seen.push(p);
   });
   assert.ok(Math.abs(seen[0][0] - seen[1][0]) > 0.1, "the two times give different positions");
+});
+
+test("--start starts a TimeSensor as a TouchSensor would; --field reports a field", () => {
+  const r = results[files.touch];
+  assert.deepEqual(r.errors, []);
+  assert.equal(r.notStarted, undefined);
+  assert.deepEqual(results[files.anim].notStarted, ["Touched"], "a file without it says so");
+  TIMES.forEach((T, i) => {
+    const pose = r.poses[i];
+    const clock = pose.timeSensors.find((s) => s.DEF === "Touched");
+    assert.ok(clock && clock.isActive, `Touched runs at ${T} (its stopTime 0 is ignored)`);
+    const a = HALF_PI * (T / 2 - Math.floor(T / 2));
+    const rot = pose.fields["Turned.rotation"];
+    assert.ok(Math.abs(rot[3] - a) <= EPS, `angle at T=${T}: ${rot}`);
+    assertVecClose(rot.slice(0, 3), [0, 0, 1], `axis at T=${T}`);
+    assert.equal(pose.fields["Nobody.rotation"], null);
+  });
 });
 
 test("corpus: hier2x3d/Humanoid1.x3d has 18 joints and no errors", (t) => {
