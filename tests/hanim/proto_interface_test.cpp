@@ -1,0 +1,232 @@
+// H-Anim PROTOs recognised by their interface, whatever they are called (hanim/node_kind.h):
+// the humanoid builder on both encodings, the rules' edges, and upgrade of such a file.
+#include <doctest/doctest.h>
+
+#include "hanim/forward_kinematics.h"
+#include "hanim/humanoid.h"
+#include "hanim/node_kind.h"
+#include "hanim/upgrade.h"
+#include "parser/read.h"
+#include "tests/support/proto_humanoid_files.h"
+
+using namespace hanim;
+using parser::FieldType;
+
+namespace {
+
+Vec3 worldCenter(const Humanoid& h, const Globals& g, const std::string& joint) {
+  const int j = h.findJoint(joint);
+  REQUIRE_MESSAGE(j >= 0, joint);
+  return g.worldCenters[static_cast<std::size_t>(j)];
+}
+
+void checkNear(const Vec3& got, const Vec3& want) {
+  INFO("got " << got.transpose() << ", want " << want.transpose());
+  CHECK((got - want).norm() < 1e-12);
+}
+
+Globals restGlobals(const Humanoid& h) {
+  Globals g;
+  REQUIRE(computeGlobals(h, restPose(h), g));
+  return g;
+}
+
+// A PROTO declaration with these fields (type per field), for the rule's edges.
+parser::ProtoDecl protoWith(std::string name,
+                            std::initializer_list<std::pair<const char*, FieldType>> fields) {
+  parser::ProtoDecl d;
+  d.name = std::move(name);
+  for (const auto& [n, t] : fields) {
+    parser::FieldDecl f;
+    f.name = n;
+    f.type = t;
+    d.interface.push_back(std::move(f));
+  }
+  return d;
+}
+
+constexpr auto S = FieldType::SFString;
+constexpr auto V = FieldType::SFVec3f;
+constexpr auto R = FieldType::SFRotation;
+constexpr auto M = FieldType::MFNode;
+constexpr auto F = FieldType::MFFloat;
+
+}  // namespace
+
+TEST_SUITE("hanim") {
+  TEST_CASE("XML ProtoDeclare Humanoid1_1: two instances and a native HAnimHumanoid are three") {
+    parser::ReadResult read = parser::readXml(test::kProtoHumanoidsXml, "three.x3d", {});
+    REQUIRE(read.ok());
+    Result<std::vector<Humanoid>> r = buildHumanoids(read.scene);
+    CHECK(r.diagnostics.empty());
+    REQUIRE(r.value.size() == 3);
+    const Humanoid &alpha = r.value[0], &beta = r.value[1], &gamma = r.value[2];
+    CHECK(alpha.name == "alpha");
+    CHECK(alpha.version == "1.1");  // the PROTO default
+    CHECK(beta.name == "beta");
+    CHECK(gamma.name == "gamma");
+
+    REQUIRE(alpha.jointCount() == 3);
+    CHECK(alpha.parents == std::vector<int>{-1, 0, 1});
+    CHECK(alpha.jointList == std::vector<int>{0, 1, 2});
+    CHECK(alpha.joints[1].llimit == std::vector<double>{-1, -1, -1});
+    REQUIRE(alpha.segments.size() == 1);
+    CHECK(alpha.segments[0].name == "l_thigh");
+    CHECK(alpha.segments[0].joint == 1);
+    CHECK(alpha.segments[0].mass == 7);
+    REQUIRE(alpha.sites.size() == 1);
+    CHECK(alpha.sites[0].joint == 1);
+    CHECK(alpha.sites[0].segment == 0);
+    REQUIRE(beta.jointCount() == 2);
+    REQUIRE(gamma.jointCount() == 2);
+
+    // Hand-derived centres (tests/support/proto_humanoid_files.h).
+    const Globals ga = restGlobals(alpha), gb = restGlobals(beta), gc = restGlobals(gamma);
+    checkNear(worldCenter(alpha, ga, "HumanoidRoot"), {1, 1, 0});
+    checkNear(worldCenter(alpha, ga, "l_hip"), {1.1, 0.9, 0});
+    checkNear(worldCenter(alpha, ga, "l_knee"), {1.5, 0.9, 0});
+    checkNear(ga.worldSites[0], {1.5, 0.9, 0.05});
+    checkNear(worldCenter(beta, gb, "HumanoidRoot"), {0, 1, -2});
+    checkNear(worldCenter(beta, gb, "skullbase"), {0, 1, -1.4});
+    checkNear(worldCenter(gamma, gc, "humanoid_root"), {0, 1.8, 0});
+    checkNear(worldCenter(gamma, gc, "sacroiliac"), {0, 1.9, 0});
+
+    const HAnimRecognition ra = recogniseHAnim(*alpha.origin.node);
+    CHECK(ra.kind == HAnimKind::Humanoid);
+    CHECK(ra.rule == HAnimRule::ProtoInterface);
+    REQUIRE(ra.proto);
+    CHECK(ra.proto->name == "Humanoid1_1");
+    CHECK(ra.fields == std::vector<std::string_view>{"name", "joints", "humanoidBody"});
+    CHECK(describeRecognition(ra) ==
+          "H-Anim Humanoid PROTO 'Humanoid1_1', by its interface (name, joints, humanoidBody)");
+    CHECK(recogniseHAnim(*alpha.joints[0].origin.node).rule == HAnimRule::ProtoInterface);
+    CHECK(recogniseHAnim(*alpha.segments[0].origin.node).kind == HAnimKind::Segment);
+    CHECK(recogniseHAnim(*alpha.sites[0].origin.node).kind == HAnimKind::Site);
+    const HAnimRecognition rg = recogniseHAnim(*gamma.origin.node);
+    CHECK(rg.rule == HAnimRule::Native);
+    CHECK(describeRecognition(rg) == "native HAnimHumanoid");
+  }
+
+  TEST_CASE("classic PROTO MyHumanoid with the 1.1 interface; Wheel and Camera are not H-Anim") {
+    parser::ReadResult read = parser::readClassic(test::kProtoHumanoidWrl, "robot.wrl", {});
+    REQUIRE(read.ok());
+    Result<std::vector<Humanoid>> r = buildHumanoids(read.scene);
+    CHECK(r.diagnostics.empty());
+    REQUIRE(r.value.size() == 1);
+    const Humanoid& h = r.value[0];
+    CHECK(h.name == "robot");
+    // The Wheel under the root is no joint, the Camera in it no site.
+    REQUIRE(h.jointCount() == 3);
+    CHECK(h.joints[0].name == "HumanoidRoot");
+    CHECK(h.joints[1].name == "vl5");  // the EXTERNPROTO ExtJoint
+    CHECK(h.joints[2].name == "skullbase");
+    CHECK(h.parents == std::vector<int>{-1, 0, 1});
+    REQUIRE(h.segments.size() == 1);
+    CHECK(h.segments[0].mass == 10);
+    REQUIRE(h.sites.size() == 1);
+    CHECK(h.sites[0].name == "navel_pt");
+    REQUIRE(h.displacers.size() == 1);
+    CHECK(h.displacers[0].name == "belly");
+    CHECK(h.displacers[0].segment == 0);
+    REQUIRE(h.segments[0].displacers == std::vector<int>{0});
+
+    const Globals g = restGlobals(h);
+    checkNear(worldCenter(h, g, "HumanoidRoot"), {0, 1.5, 0});
+    checkNear(worldCenter(h, g, "vl5"), {0, 1.7, 0});
+    checkNear(worldCenter(h, g, "skullbase"), {0, 1.7, 0.4});
+    checkNear(g.worldSites[0], {0.1, 1.4, 0});
+
+    const parser::Node* wheel = nullptr;
+    const parser::Node* camera = nullptr;
+    parser::forEachNode(read.scene.body, [&](const parser::NodePtr& n) {
+      if (n->def == "W") wheel = n.get();
+      if (n->def == "Eye") camera = n.get();
+    });
+    REQUIRE(wheel);
+    REQUIRE(camera);
+    CHECK(hanimKind(*wheel) == HAnimKind::None);
+    CHECK(hanimKind(*camera) == HAnimKind::None);
+    const HAnimRecognition ext = recogniseHAnim(*h.joints[1].origin.node);
+    REQUIRE(ext.proto);
+    CHECK(ext.proto->external);
+    CHECK(describeRecognition(ext) ==
+          "H-Anim Joint EXTERNPROTO 'ExtJoint', by its interface (name, center, children, "
+          "rotation, translation, ulimit)");
+  }
+
+  TEST_CASE("the interface rules' edges") {
+    // Joint: a named Transform is not one; one joint-only field makes it one.
+    parser::ProtoDecl part = protoWith(
+        "Part", {{"name", S}, {"center", V}, {"children", M}, {"rotation", R}, {"translation", V}});
+    CHECK(recogniseHAnimProto(part).kind == HAnimKind::None);
+    parser::ProtoDecl limb = part;
+    limb.interface.push_back(protoWith("", {{"stiffness", F}}).interface[0]);
+    CHECK(recogniseHAnimProto(limb).kind == HAnimKind::Joint);
+    // ... but not without a string `name`, nor with `children` that holds no nodes.
+    parser::ProtoDecl unnamed = limb;
+    unnamed.interface[0].type = FieldType::SFFloat;
+    CHECK(recogniseHAnimProto(unnamed).kind == HAnimKind::None);
+    parser::ProtoDecl noNodes = limb;
+    noNodes.interface[2].type = FieldType::MFString;
+    CHECK(recogniseHAnimProto(noNodes).kind == HAnimKind::None);
+    // Humanoid: humanoidBody or skeleton, and joints.
+    CHECK(recogniseHAnimProto(protoWith("H", {{"name", S}, {"skeleton", M}, {"joints", M}})).kind ==
+          HAnimKind::Humanoid);
+    CHECK(recogniseHAnimProto(protoWith("H", {{"name", S}, {"humanoidBody", M}})).kind ==
+          HAnimKind::None);
+    // Segment: two of mass, centerOfMass, momentsOfInertia (MFFloat centerOfMass counts).
+    CHECK(recogniseHAnimProto(protoWith("B", {{"name", S}, {"children", M}, {"mass", F}})).kind ==
+          HAnimKind::None);
+    CHECK(recogniseHAnimProto(
+              protoWith("B", {{"name", S}, {"children", M}, {"mass", F}, {"centerOfMass", F}}))
+              .kind == HAnimKind::Segment);
+    // Site: the Transform-like fields and nothing a Site lacks.
+    parser::ProtoDecl marker = protoWith("Marker", {{"name", S},
+                                                    {"children", M},
+                                                    {"translation", V},
+                                                    {"rotation", R},
+                                                    {"scale", V},
+                                                    {"scaleOrientation", R},
+                                                    {"center", V}});
+    CHECK(recogniseHAnimProto(marker).kind == HAnimKind::Site);
+    marker.interface.push_back(protoWith("", {{"sensorId", FieldType::SFInt32}}).interface[0]);
+    CHECK(recogniseHAnimProto(marker).kind == HAnimKind::None);
+    // The name rule wants a `name` field; the interface rule then does not apply either.
+    CHECK(recogniseHAnimProto(protoWith("Joint", {{"angle", FieldType::SFFloat}})).kind ==
+          HAnimKind::None);
+    const parser::ProtoDecl site = protoWith("HAnimSite", {{"name", S}});
+    const HAnimRecognition named = recogniseHAnimProto(site);
+    CHECK(named.kind == HAnimKind::Site);
+    CHECK(named.rule == HAnimRule::ProtoName);
+    CHECK(describeRecognition(named) == "H-Anim Site PROTO 'HAnimSite', by its name");
+  }
+
+  TEST_CASE("upgrade turns interface-recognised PROTOs into native nodes, centres unchanged") {
+    parser::ReadResult read = parser::readClassic(test::kProtoHumanoidWrl, "robot.wrl", {});
+    REQUIRE(read.ok());
+    parser::Diagnostics diags;
+    UpgradeOptions keep;
+    keep.names = UpgradeNames::Keep;
+    const UpgradeReport rep = upgradeScene(read.scene, keep, diags);
+    CHECK(rep.humanoids == 1);
+    CHECK(rep.joints == 3);
+    CHECK(rep.segments == 1);
+    CHECK(rep.sites == 1);
+    CHECK(rep.displacers == 1);
+    CHECK(rep.protosRemoved == std::vector<std::string>{"MyHumanoid", "MyJoint", "MySegment",
+                                                        "MySite", "MyDisplacer", "ExtJoint"});
+    CHECK(rep.protosKept == std::vector<std::string>{"Wheel", "Camera"});
+    Result<std::vector<Humanoid>> r = buildHumanoids(read.scene);
+    REQUIRE(r.value.size() == 1);
+    const Humanoid& h = r.value[0];
+    CHECK(recogniseHAnim(*h.origin.node).rule == HAnimRule::Native);
+    REQUIRE(h.jointCount() == 3);
+    for (int j = 0; j < 3; ++j)
+      CHECK(recogniseHAnim(*h.joints[j].origin.node).rule == HAnimRule::Native);
+    const Globals g = restGlobals(h);
+    checkNear(worldCenter(h, g, "HumanoidRoot"), {0, 1.5, 0});
+    checkNear(worldCenter(h, g, "vl5"), {0, 1.7, 0});
+    checkNear(worldCenter(h, g, "skullbase"), {0, 1.7, 0.4});
+    checkNear(g.worldSites[0], {0.1, 1.4, 0});
+  }
+}
