@@ -75,7 +75,7 @@ struct TimeSensorState {
 // - disabled, or now < startTime: not started (no fraction: the pose stays as it was);
 // - the cycle runs from startTime; f = fractionalPart((now − startTime) / cycleInterval), and
 //   when f = 0 and now > startTime the fraction is 1 (so the end of every cycle is 1, and a
-//   looping sensor is at 1, not 0, at exact multiples of cycleInterval);
+//   looping sensor is at 1, not 0, at exact multiples of cycleInterval; X_ITE 15 sends 0 there);
 // - loop FALSE: it stops at startTime + cycleInterval with fraction 1, which then stays;
 // - stopTime > startTime: it stops at stopTime, keeping the fraction it had then (stopTime
 //   ≤ startTime is ignored, as the standard says);
