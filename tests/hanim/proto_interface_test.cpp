@@ -7,6 +7,7 @@
 #include "hanim/node_kind.h"
 #include "hanim/upgrade.h"
 #include "parser/read.h"
+#include "tests/support/model_files.h"
 #include "tests/support/proto_humanoid_files.h"
 
 using namespace hanim;
@@ -43,6 +44,15 @@ parser::ProtoDecl protoWith(std::string name,
     d.interface.push_back(std::move(f));
   }
   return d;
+}
+
+// Every PROTO declaration of the scene (bodies included) renamed "Zz<name>Proto".
+void renameProtos(parser::Body& body) {
+  for (parser::Statement& st : body.statements)
+    if (auto* p = std::get_if<std::shared_ptr<parser::ProtoDecl>>(&st); p && *p) {
+      (*p)->name = "Zz" + (*p)->name + "Proto";
+      if (!(*p)->external) renameProtos((*p)->body);
+    }
 }
 
 constexpr auto S = FieldType::SFString;
@@ -228,5 +238,34 @@ TEST_SUITE("hanim") {
     checkNear(worldCenter(h, g, "vl5"), {0, 1.7, 0});
     checkNear(worldCenter(h, g, "skullbase"), {0, 1.7, 0.4});
     checkNear(g.worldSites[0], {0.1, 1.4, 0});
+  }
+
+  TEST_CASE("corpus: the H-Anim PROTOs renamed give the same humanoids, by their interface") {
+    if (!test::haveShared()) return;
+    const char* files[] = {"freewrl/nancy_h-anim.wrl", "freewrl/gunner.wrl",
+                           "xj3d/DiamondManLOA-0.wrl", "openhrp3/sample1.wrl"};
+    for (const char* file : files) {
+      INFO(file);
+      parser::ReadResult named = test::readModelFile(test::external(file));
+      parser::ReadResult renamed = test::readModelFile(test::external(file));
+      renameProtos(renamed.scene.body);
+      Result<Humanoid> a = buildHumanoid(named.scene), b = buildHumanoid(renamed.scene);
+      REQUIRE(a.ok());
+      REQUIRE(b.ok());
+      CHECK(recogniseHAnim(*a.value.origin.node).rule == HAnimRule::ProtoName);
+      CHECK(recogniseHAnim(*b.value.origin.node).rule == HAnimRule::ProtoInterface);
+      CHECK(b.value.origin.node->proto->name.starts_with("Zz"));
+      REQUIRE(a.value.jointCount() == b.value.jointCount());
+      CHECK(a.value.parents == b.value.parents);
+      CHECK(a.value.segments.size() == b.value.segments.size());
+      CHECK(a.value.sites.size() == b.value.sites.size());
+      CHECK(a.value.displacers.size() == b.value.displacers.size());
+      const Globals ga = restGlobals(a.value), gb = restGlobals(b.value);
+      for (int j = 0; j < a.value.jointCount(); ++j) {
+        CHECK(a.value.joints[j].name == b.value.joints[j].name);
+        CHECK(ga.worldCenters[j] == gb.worldCenters[j]);
+      }
+      CHECK(ga.worldSites == gb.worldSites);
+    }
   }
 }
