@@ -542,6 +542,8 @@ std::string_view boneNameSourceName(BoneNameSource s) {
       return "blender";
     case BoneNameSource::Unreal:
       return "unreal";
+    case BoneNameSource::Shape:
+      return "shape";
     case BoneNameSource::Bvh:
       return "bvh";
   }

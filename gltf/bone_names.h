@@ -25,6 +25,7 @@ enum class BoneNameSource : std::uint8_t {
   Blender,  // Blender / Rigify names
   Unreal,   // Unreal Engine mannequin names
   Bvh,      // the BVH naming tables
+  Shape,    // the skeleton's shape (gltf/skeleton_shape.h), when no name says anything
 };
 std::string_view boneNameSourceName(BoneNameSource s);  // "none", "user", "vrm", "hanim", ...
 

@@ -45,9 +45,26 @@ Pose bentLegs(const Humanoid& h, const Pose& pose, const BodyFrame& body) {
 
 }  // namespace
 
-double seatHeightFor(const BodyFrame& body) {
-  const double thigh = body.hipHeight - body.kneeHeight;
-  return body.floor + body.kneeHeight - (body.hipHeight - body.rootHeight) + 0.1 * thigh;
+Vec3 seatForLegs(const Humanoid& h, const Pose& pose) {
+  Vec3 hip = Vec3::Zero(), knee = Vec3::Zero(), ankle = Vec3::Zero();
+  double thigh = 0, shin = 0;
+  int root = -1;
+  for (int j = 0; j < h.jointCount() && root < 0; ++j)
+    if (h.parents[j] < 0) root = j;
+  for (const char* side : {"l_", "r_"}) {
+    const auto at = [&](const char* name) -> std::optional<Vec3> {
+      const int j = resolveJoint(h, std::string(side) + name);
+      if (j < 0) return std::nullopt;
+      return effectorPosition(h, pose, jointCentre(h, j));
+    };
+    const auto a = at("hip"), b = at("knee"), c = at("talocrural");
+    if (!a || !b || !c || root < 0) return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+    hip += 0.5 * *a, knee += 0.5 * *b, ankle += 0.5 * *c;
+    thigh += 0.5 * (*a - *b).norm(), shin += 0.5 * (*b - *c).norm();
+  }
+  const BodyFrame body = bodyFrame(h, pose);
+  const Vec3 seatedHip = ankle + (shin + 0.1 * thigh) * body.up - thigh * body.forward;
+  return seatedHip + (effectorPosition(h, pose, jointCentre(h, root)) - hip);
 }
 
 SeatResult seatHumanoid(const Humanoid& h, Pose& pose, const SeatOptions& options) {
@@ -70,9 +87,10 @@ SeatResult seatHumanoid(const Humanoid& h, Pose& pose, const SeatOptions& option
     if (e) tasks.push_back(fixedPointTask(h, pose, *e, 1));
   const Effector rootCentre = jointCentre(h, root);
   const BodyFrame body = bodyFrame(h, pose);
-  const double thigh = body.hipHeight - body.kneeHeight;
-  Vec3 seat = effectorPosition(h, pose, rootCentre) - options.back * thigh * body.forward;
-  seat.y() = std::isnan(options.seatHeight) ? seatHeightFor(body) : options.seatHeight;
+  Vec3 seat = effectorPosition(h, pose, rootCentre) - options.back * body.forward;
+  seat.y() = options.seatHeight;
+  if (std::isnan(options.seatHeight)) seat = seatForLegs(h, pose);
+  if (!seat.allFinite()) return result;
   tasks.push_back(positionTask(rootCentre, seat, 1));
   const Pose start = pose;
 

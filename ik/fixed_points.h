@@ -22,10 +22,10 @@ std::vector<Task> fixedPointTasks(const Humanoid& h, const Pose& pose,
                                   std::vector<std::string>* missing = nullptr);
 
 struct SeatOptions {
-  // World height (Y) of the root joint centre when seated; NaN: seatHeightFor(bodyFrame(…)).
+  // Where the root joint centre goes. NaN (the default): onto a chair as high as the knees
+  // (seatForLegs). Else this world height (Y), `back` metres behind the standing root.
   double seatHeight = std::numeric_limits<double>::quiet_NaN();
-  // How far the root moves backward (against the figure's forward), in thigh lengths.
-  double back = 0.7;
+  double back = 0.3;
   double handAboveKnee = 0.05;  // the hands' target: this far above the knee centre
   SolveOptions solve{.method = Method::Prioritized, .maxIterations = 1000, .restarts = 0};
 };
@@ -39,9 +39,11 @@ struct SeatResult {
   }
 };
 
-// The root height of a figure seated on a chair as high as its knees: thighs horizontal but
-// for a tenth of their length, whatever the figure's size.
-double seatHeightFor(const BodyFrame& body);
+// Where the root joint centre of the figure standing in `pose` goes when it sits on a chair as
+// high as its knees: shins vertical above the ankles, thighs horizontal to the hips (a tenth
+// of a thigh higher there), the root where it was relative to the hips. Needs hips, knees and
+// ankles (NaN otherwise); any size, facing any way (bodyFrame).
+Vec3 seatForLegs(const Humanoid& h, const Pose& pose);
 
 // Seats the humanoid in `pose` (whole body plus root translation and rotation move). Feet are
 // the ankle (talocrural) and heel/midfoot (tarsometatarsal_2 / TALON, else the subtalar or

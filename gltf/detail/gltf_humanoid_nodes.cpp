@@ -2,11 +2,13 @@
 #include <tiny_gltf.h>
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "gltf/bone_names.h"
 #include "gltf/detail/gltf_scene.h"
+#include "gltf/skeleton_shape.h"
 #include "hanim/standard_names.h"
 #include "hanim/transform.h"
 #include "parser/scene_build.h"
@@ -55,6 +57,15 @@ JointNames nameJoints(const BuildContext& ctx, const HumanoidGroup& g) {
   }
   JointNames out;
   out.match = mapSkeletonNames(names, g.jointParent, vrmBones, ctx.vrm.major, ctx.userNames);
+  const auto named = [&](const char* standard) {
+    return std::any_of(out.match.begin(), out.match.end(),
+                       [&](const BoneNameMatch& m) { return m.standard == standard; });
+  };
+  if (!named("l_hip") && !named("r_hip")) {
+    std::vector<Eigen::Vector3d> rest;
+    for (int node : g.joints) rest.push_back(ctx.graph.world[node].topRightCorner<3, 1>());
+    nameSkeletonByShape(g.jointParent, rest, out.match);
+  }
   std::set<std::string> used;
   for (std::size_t i = 0; i < g.joints.size(); ++i) {
     // A name already in the H-Anim vocabulary (2019, 1.1, prefixed, the course's French names)

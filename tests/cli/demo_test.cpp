@@ -82,8 +82,10 @@ void checkDemoPromises(const DemoRun& r) {
   REQUIRE(built.ok());
   const Humanoid& h = built.value;
   Result<std::vector<anim::Clip>> clips = anim::extractClips(file.scene, h);
-  REQUIRE(clips.value.size() == 1);
-  const anim::Clip& clip = clips.value[0];
+  // The demo's clip, after any the input had (CesiumMan walks on its own).
+  const int demo = anim::findClip(clips.value, "Demo");
+  REQUIRE(demo >= 0);
+  const anim::Clip& clip = clips.value[demo];
   CHECK(clip.timing.loop);
 
   std::map<std::string, std::pair<double, double>> phase;
@@ -213,14 +215,16 @@ TEST_CASE("the demo animation, read back from demo.x3d, keeps its promises") {
 }
 
 // VRM 0.x avatars face −Z, VRM 1.0 ones +Z; both are smaller or larger than the course
-// skeleton and stand with straight legs.
-TEST_CASE("hanim demo on VRM 0.x and 1.0 avatars keeps the same promises") {
+// skeleton and stand with straight legs. CesiumMan faces +X and its joints have no names
+// (gltf/skeleton_shape.h names them).
+TEST_CASE("hanim demo on glTF and VRM 0.x / 1.0 avatars keeps the same promises") {
   if (!haveGltfCorpus()) {
     MESSAGE("skipped: ../shared/models/external-gltf is absent");
     return;
   }
   const fs::path corpus = test::sharedDir() / "models" / "external-gltf";
-  for (std::string name : {"Godette_vrm_v4.vrm", "VRMC_vrm_expressions_isBinary_Overrides.vrm"}) {
+  for (std::string name :
+       {"Godette_vrm_v4.vrm", "VRMC_vrm_expressions_isBinary_Overrides.vrm", "CesiumMan.gltf"}) {
     CAPTURE(name);
     checkDemoPromises(runDemo(corpus / name, "vrm"));
   }

@@ -292,6 +292,7 @@ TEST_CASE("boneNameSourceName") {
   CHECK(boneNameSourceName(BoneNameSource::Blender) == "blender");
   CHECK(boneNameSourceName(BoneNameSource::Unreal) == "unreal");
   CHECK(boneNameSourceName(BoneNameSource::Bvh) == "bvh");
+  CHECK(boneNameSourceName(BoneNameSource::Shape) == "shape");
 }
 
 TEST_CASE("H-Anim names are matched first, and only real ones") {
