@@ -31,20 +31,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string name = xml ? "fuzz.x3d" : "fuzz.x3dv";
   ReadResult first = xml ? readXml(text, name, options) : readClassic(text, name, options);
   if (first.diagnostics.hasErrors()) return 0;
-  for (Encoding e : {Encoding::Xml, Encoding::Classic, Encoding::Vrml97}) {
+  for (Encoding e : {Encoding::Xml, Encoding::Classic, Encoding::Vrml97, Encoding::Json}) {
     Diagnostics wd;
     const std::string written = writeScene(first.scene, e, wd);
     HANIM_FUZZ_CHECK(!wd.hasErrors());
     if (wd.warningCount() > 0) continue;  // the encoding cannot express something: reported
     const std::string copy = e == Encoding::Xml       ? "copy.x3d"
                              : e == Encoding::Classic ? "copy.x3dv"
+                             : e == Encoding::Json    ? "copy.x3dj"
                                                       : "copy.wrl";
-    ReadResult back =
-        e == Encoding::Xml ? readXml(written, copy, options) : readClassic(written, copy, options);
+    ReadResult back = e == Encoding::Xml    ? readXml(written, copy, options)
+                      : e == Encoding::Json ? readJson(written, copy, options)
+                                            : readClassic(written, copy, options);
     if (back.diagnostics.hasErrors()) {
       std::fprintf(stderr, "written as %s:\n%s\n", copy.c_str(), written.c_str());
       for (const Diagnostic& d : back.diagnostics.all())
-        if (d.severity == Severity::Error) hanim::fuzz::fail("re-reading what was written gave errors", &d);
+        if (d.severity == Severity::Error)
+          hanim::fuzz::fail("re-reading what was written gave errors", &d);
     }
     std::string why;
     if (!scenesEqual(first.scene, back.scene, &why)) {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Seeds the fuzz corpora: make_corpus.sh OUT_DIR fills OUT_DIR/fuzz_classic, fuzz_xml, fuzz_bvh,
-# fuzz_roundtrip (classic and XML together) and fuzz_keys (key files)
+# fuzz_roundtrip (classic and XML together), fuzz_keys (key files), fuzz_gltf and fuzz_x3d_json
 # with every model, conformance file and earlier crash input. Files are sorted by content, not
 # name (gzip is unpacked first; `#` → classic, `<` → XML, HIERARCHY → BVH), and named by hash,
 # so running it again adds only what is new.
@@ -10,7 +10,7 @@ out="${1:?usage: make_corpus.sh OUT_DIR}"
 shared="${HANIM_SHARED_DIR:-$root/../shared}"
 [ -d "$shared" ] || shared=/work/shared
 mkdir -p "$out"/fuzz_classic "$out"/fuzz_xml "$out"/fuzz_bvh "$out"/fuzz_roundtrip "$out"/fuzz_keys \
-  "$out"/fuzz_gltf
+  "$out"/fuzz_gltf "$out"/fuzz_x3d_json
 tmp="$(mktemp)"
 trap 'rm -f "$tmp"' EXIT
 
@@ -49,6 +49,11 @@ done < <(find "$root/models" "$shared/models/external" "$shared/conformance" \
               \( -name '*.wrl' -o -name '*.wrz' -o -name '*.x3dv' -o -name '*.x3dvz' \
                  -o -name '*.x3d' -o -name '*.x3dz' -o -name '*.xml' -o -name '*.bvh' \
                  -o -name '*.gz' \) -print0 2>/dev/null)
+# X3D JSON: the conformance files and fuzz/seeds/fuzz_x3d_json (our JSON of small models).
+while IFS= read -r -d '' f; do
+  add "$f" fuzz_x3d_json
+done < <(find "$shared/conformance" "$root/fuzz/seeds/fuzz_x3d_json" -type f -name '*.x3dj' \
+              -print0 2>/dev/null)
 # Key files: the bundled examples and fuzz/seeds/fuzz_keys (JSON is not sorted by content).
 while IFS= read -r -d '' f; do
   add "$f" fuzz_keys

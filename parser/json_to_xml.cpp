@@ -182,7 +182,15 @@ class Converter {
     if (!attrs.empty()) {
       XmlAttr* a = tree_.arena.makeArray<XmlAttr>(attrs.size());
       for (std::size_t i = 0; i < attrs.size(); ++i) {
-        a[i].name = tree_.arena.copy(attrs[i].name);
+        // "@xml:lang", "@xsd:noNamespaceSchemaLocation": a name-space prefix, as in XML.
+        const std::string_view n = attrs[i].name;
+        const std::size_t colon = n.find(':');
+        if (colon != std::string_view::npos && colon > 0 && colon + 1 < n.size()) {
+          a[i].prefix = tree_.arena.copy(n.substr(0, colon));
+          a[i].name = tree_.arena.copy(n.substr(colon + 1));
+        } else {
+          a[i].name = tree_.arena.copy(n);
+        }
         a[i].value = tree_.arena.copy(attrs[i].value);
         locs_.attributes[&a[i]] = attrs[i].loc;
       }
@@ -331,6 +339,11 @@ class Converter {
     if (k == "ROUTE" || k == "IMPORT" || k == "EXPORT") return plainElement(k, m, k);
     if (k == "ProtoDeclare") return protoDeclare(m);
     if (k == "ExternProtoDeclare") return externProtoDeclare(m);
+    if (k.empty()) {
+      // The scene model reads a node without a type as a reference to an IMPORTed name.
+      error("unknown-node", m.keyOffset, "a node type name cannot be empty; the node is skipped");
+      return nullptr;
+    }
     if (!m.isObject()) {
       error("wrong-json-type", m.offset,
             "node \"" + k + "\" must be an object, not " + std::string(kindName(m)));

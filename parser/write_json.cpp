@@ -62,6 +62,14 @@ bool appendString(std::string& out, std::string_view s) {
   return exact;
 }
 
+// Whether a value is short enough to keep its node on one line.
+bool shortValue(const FieldValue& v) {
+  if (v.numbers.size() > 16 || v.strings.size() > 4 || v.raw.size() > 40) return false;
+  for (const std::string& s : v.strings)
+    if (s.size() > 40) return false;
+  return !isNodeType(v.type) || v.nodes.empty();
+}
+
 class JsonWriter {
  public:
   explicit JsonWriter(WriteContext& ctx) : ctx_(ctx) {}
@@ -95,7 +103,16 @@ class JsonWriter {
   WriteContext& ctx_;
   std::string out_;
   std::vector<bool> first_;  // per open array / object: nothing written in it yet
+  int inline_ = 0;           // > 0: members and elements on the current line
   SourceLoc where_;          // of the node or field being written, for warnings
+
+  // Everything written while one lives stays on one line.
+  struct OneLine {
+    explicit OneLine(JsonWriter& w, bool on = true) : w_(w), on_(on) { w_.inline_ += on_; }
+    ~OneLine() { w_.inline_ -= on_; }
+    JsonWriter& w_;
+    bool on_;
+  };
 
   void newline() {
     out_ += '\n';
@@ -108,15 +125,18 @@ class JsonWriter {
   void close(char c) {
     const bool empty = first_.back();
     first_.pop_back();
-    if (!empty) newline();
+    if (!empty && !inline_) newline();
     out_ += c;
   }
   // Before an array element or object member: the comma and the line break.
   void item() {
-    if (!first_.empty()) {
-      if (!first_.back()) out_ += ',';
-      first_.back() = false;
+    const bool first = first_.empty() || first_.back();
+    if (!first_.empty()) first_.back() = false;
+    if (inline_) {
+      if (!first) out_ += ", ";
+      return;
     }
+    if (!first) out_ += ',';
     newline();
   }
   void string(std::string_view s) {
@@ -132,6 +152,18 @@ class JsonWriter {
   void member(std::string_view k, std::string_view v) {
     key(k);
     string(v);
+  }
+  // {"NAME": { — the wrapper object of a node or statement, which adds no indentation of its own.
+  void wrapOpen(std::string_view name, bool asElement = true) {
+    if (asElement) item();
+    out_ += '{';
+    string(name);
+    out_ += ": ";
+    open('{');
+  }
+  void wrapClose() {
+    close('}');
+    out_ += '}';
   }
 
   void number(double d) { out_ += formatNumber(d); }
@@ -164,51 +196,43 @@ class JsonWriter {
     inlineArray(v.numbers.size(), [&](std::size_t i) { number(v.numbers[i]); });
   }
 
+  // "name": [{...}, ...] with one line per entry.
+  template <typename T, typename Each>
+  void entries(std::string_view name, const std::vector<T>& list, Each each) {
+    if (list.empty()) return;
+    key(name);
+    open('[');
+    for (const T& e : list) {
+      item();
+      OneLine line(*this);
+      open('{');
+      each(e);
+      close('}');
+    }
+    close(']');
+  }
+
   void head() {
     const Scene& s = ctx_.scene;
     if (s.components.empty() && s.units.empty() && s.metas.empty()) return;
     key("head");
     open('{');
-    if (!s.components.empty()) {
-      key("component");
-      open('[');
-      for (const Component& c : s.components) {
-        item();
-        open('{');
-        member("@name", c.name);
-        key("@level");
-        out_ += std::to_string(c.level);
-        close('}');
-      }
-      close(']');
-    }
-    if (!s.units.empty()) {
-      key("unit");
-      open('[');
-      for (const Unit& u : s.units) {
-        item();
-        open('{');
-        member("@category", u.category);
-        member("@name", u.name);
-        key("@conversionFactor");
-        number(u.conversionFactor);
-        close('}');
-      }
-      close(']');
-    }
-    if (!s.metas.empty()) {
-      key("meta");
-      open('[');
-      for (const Meta& m : s.metas) {
-        item();
-        open('{');
-        if (!m.name.empty()) member("@name", m.name);
-        member("@content", m.content);
-        for (const auto& [k, v] : m.extra) member("@" + k, v);
-        close('}');
-      }
-      close(']');
-    }
+    entries("component", s.components, [&](const Component& c) {
+      member("@name", c.name);
+      key("@level");
+      out_ += std::to_string(c.level);
+    });
+    entries("unit", s.units, [&](const Unit& u) {
+      member("@category", u.category);
+      member("@name", u.name);
+      key("@conversionFactor");
+      number(u.conversionFactor);
+    });
+    entries("meta", s.metas, [&](const Meta& m) {
+      if (!m.name.empty()) member("@name", m.name);
+      member("@content", m.content);
+      for (const auto& [k, v] : m.extra) member("@" + k, v);
+    });
     close('}');
   }
 
@@ -218,7 +242,7 @@ class JsonWriter {
     open('[');
     for (const Statement& st : b.statements) {
       if (const NodePtr* n = std::get_if<NodePtr>(&st)) {
-        if (*n) node(*n, nullptr, scope);  // a NULL root statement means nothing
+        if (*n) node(*n, scope);  // a NULL root statement means nothing
       } else if (const auto* p = std::get_if<std::shared_ptr<ProtoDecl>>(&st)) {
         if (*p) proto(**p, scope);
       } else if (const Route* r = std::get_if<Route>(&st)) {
@@ -240,24 +264,19 @@ class JsonWriter {
     close(']');
   }
 
-  // {"NAME": {"@a": "v", ...}} as an array element.
+  // {"NAME": {"@a": "v", ...}} as an array element, on one line.
   void statement(std::string_view name,
                  const std::vector<std::pair<std::string, std::string>>& attrs) {
     item();
-    open('{');
-    key(name);
-    open('{');
+    OneLine line(*this);
+    wrapOpen(name, false);
     for (const auto& [k, v] : attrs) member(k, v);
-    close('}');
-    close('}');
+    wrapClose();
   }
 
   void proto(const ProtoDecl& p, Scope& scope) {
     where_ = p.loc;
-    item();
-    open('{');
-    key(p.external ? "ExternProtoDeclare" : "ProtoDeclare");
-    open('{');
+    wrapOpen(p.external ? "ExternProtoDeclare" : "ProtoDeclare");
     member("@name", p.name);
     if (p.external) {
       key("@url");
@@ -282,18 +301,21 @@ class JsonWriter {
       body(p.body, inner);
       close('}');
     }
-    close('}');
-    close('}');
+    wrapClose();
   }
 
-  // "field": [{"@name", "@type", "@accessType", "@value" or "-children"}].
+  // "field": [{"@name", "@type", "@accessType", "@value" or "-children"}], one line each unless
+  // it holds nodes.
   void fieldDecls(const std::vector<FieldDecl>& fields, bool withValues, Scope& scope) {
     if (fields.empty()) return;
     key("field");
     open('[');
     for (const FieldDecl& f : fields) {
       where_ = f.loc;
+      const bool withValue = withValues && f.hasValue;
+      const bool nodes = withValue && isNodeType(declValueType(f)) && !f.value.nodes.empty();
       item();
+      OneLine line(*this, !nodes);
       open('{');
       member("@name", f.name);
       member("@type", f.type == FieldType::Unknown && !f.typeName.empty()
@@ -302,30 +324,28 @@ class JsonWriter {
       member("@accessType", accessTypeName(f.access));
       if (!f.appinfo.empty()) member("@appinfo", f.appinfo);
       if (!f.documentation.empty()) member("@documentation", f.documentation);
-      const bool withValue = withValues && f.hasValue;
       if (withValue) ctx_.checkFinite(f.value, f.name, f.loc);
       if (withValue && !isNodeType(declValueType(f))) {
         key("@value");
         value(f.value);
-      } else if (withValue && !f.value.nodes.empty()) {
-        nodeList(f.value.nodes, "children", nullptr, scope, false, true);
+      } else if (nodes) {
+        nodeList(f.value.nodes, "children", scope, false);
       }
       close('}');
     }
     close(']');
   }
 
-  // "-field": the nodes as an array, or one node object for an SFNode field. `field` null:
-  // inside a field declaration or fieldValue, where no containerField applies.
-  void nodeList(const std::vector<NodePtr>& nodes, const std::string& name,
-                const std::string* field, Scope& scope, bool single, bool unknownParent) {
+  // "-name": the nodes as an array, or one node object for an SFNode field.
+  void nodeList(const std::vector<NodePtr>& nodes, const std::string& name, Scope& scope,
+                bool single) {
     key("-" + name);
     if (single && nodes.size() == 1 && nodes[0]) {
-      node(nodes[0], field, scope, unknownParent, false);
+      node(nodes[0], scope, false);
       return;
     }
     open('[');
-    for (const NodePtr& c : nodes) node(c, field, scope, unknownParent);
+    for (const NodePtr& c : nodes) node(c, scope);
     close(']');
   }
 
@@ -335,14 +355,22 @@ class JsonWriter {
     return n.info ? n.info->name : std::string_view("Group");
   }
 
+  // A node with a few short values and nothing nested is written on one line.
+  static bool oneLine(const Node& n, bool proto) {
+    if (proto || !n.is.empty() || !n.userFields.empty()) return false;
+    int written = 0;
+    for (const Field& f : n.fields) {
+      if (!shortValue(f.value)) return false;
+      written += !isNodeType(f.value.type);  // empty node fields are not written
+    }
+    return written <= 4;
+  }
+
   // A node as an array element ({"Type": {...}}), or, `asElement` false, as the value of the
-  // key just written.
-  void node(const NodePtr& np, const std::string* field, Scope& scope, bool unknownParent = false,
-            bool asElement = true) {
-    (void)field;
-    (void)unknownParent;
-    if (asElement) item();
+  // key just written. The containing field is the key above it, so no containerField is needed.
+  void node(const NodePtr& np, Scope& scope, bool asElement = true) {
     if (!np) {
+      if (asElement) item();
       out_ += "null";  // an empty slot of an MFNode list
       return;
     }
@@ -350,14 +378,14 @@ class JsonWriter {
     where_ = n.loc;
     const bool proto = isProtoInstance(n, scope);
     const std::string& def = ctx_.defs.of(n);
-    open('{');
-    key(typeName(n, proto));
-    open('{');
+    const bool use = !def.empty() && (scope.written.count(&n) || isImportedReference(n));
+    if (asElement) item();
+    OneLine line(*this, use || oneLine(n, proto));
+    wrapOpen(typeName(n, proto), false);
     if (proto) member("@name", n.type);
-    if (!def.empty() && (scope.written.count(&n) || isImportedReference(n))) {
+    if (use) {
       member("@USE", def);
-      close('}');
-      close('}');
+      wrapClose();
       return;
     }
     scope.written.insert(&n);
@@ -368,36 +396,24 @@ class JsonWriter {
       key("@" + f.name);
       value(f.value);
     }
+    fieldDecls(n.userFields, true, scope);
     if (!n.is.empty()) {
       key("IS");
       open('{');
-      key("connect");
-      open('[');
-      for (const IsConnection& c : n.is)
-        statementBody({{"@nodeField", c.nodeField}, {"@protoField", c.protoField}});
-      close(']');
+      entries("connect", n.is, [&](const IsConnection& c) {
+        member("@nodeField", c.nodeField);
+        member("@protoField", c.protoField);
+      });
       close('}');
     }
-    fieldDecls(n.userFields, true, scope);
     if (proto) {
       fieldValues(n, scope);
     } else {
-      const bool unknown = n.unknownType || !typeInfo(n);
       for (const Field& f : n.fields)
         if (isNodeType(f.value.type) && !f.value.nodes.empty())
-          nodeList(f.value.nodes, f.name, &f.name, scope, f.value.type == FieldType::SFNode,
-                   unknown);
+          nodeList(f.value.nodes, f.name, scope, f.value.type == FieldType::SFNode);
     }
-    close('}');
-    close('}');
-  }
-
-  // {"@a": "v", ...} as an array element.
-  void statementBody(const std::vector<std::pair<std::string, std::string>>& attrs) {
-    item();
-    open('{');
-    for (const auto& [k, v] : attrs) member(k, v);
-    close('}');
+    wrapClose();
   }
 
   void fieldValues(const Node& n, Scope& scope) {
@@ -405,14 +421,16 @@ class JsonWriter {
     key("fieldValue");
     open('[');
     for (const Field& f : n.fields) {
+      const bool nodes = isNodeType(f.value.type) && !f.value.nodes.empty();
       item();
+      OneLine line(*this, !nodes);
       open('{');
       member("@name", f.name);
       if (!isNodeType(f.value.type)) {
         key("@value");
         value(f.value);
-      } else if (!f.value.nodes.empty()) {
-        nodeList(f.value.nodes, "children", nullptr, scope, false, true);
+      } else if (nodes) {
+        nodeList(f.value.nodes, "children", scope, false);
       }
       close('}');
     }

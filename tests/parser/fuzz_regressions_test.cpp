@@ -73,14 +73,15 @@ TEST_CASE("every round-trip fuzz regression input round-trips") {
     ReadResult first = xml ? readXml(text, "fuzz.x3d", o) : readClassic(text, "fuzz.x3dv", o);
     checkResult(first, text.size(), !xml);
     if (first.diagnostics.hasErrors()) continue;
-    for (Encoding e : {Encoding::Xml, Encoding::Classic, Encoding::Vrml97}) {
+    for (Encoding e : {Encoding::Xml, Encoding::Classic, Encoding::Vrml97, Encoding::Json}) {
       CAPTURE(encodingName(e));
       Diagnostics wd;
       const std::string written = writeScene(first.scene, e, wd);
       CHECK_FALSE(wd.hasErrors());
       if (wd.warningCount() > 0) continue;
-      ReadResult back = e == Encoding::Xml ? readXml(written, "copy.x3d", o)
-                                           : readClassic(written, "copy.x3dv", o);
+      ReadResult back = e == Encoding::Xml    ? readXml(written, "copy.x3d", o)
+                        : e == Encoding::Json ? readJson(written, "copy.x3dj", o)
+                                              : readClassic(written, "copy.x3dv", o);
       CHECK_MESSAGE(!back.diagnostics.hasErrors(), written);
       std::string why;
       CHECK_MESSAGE(scenesEqual(first.scene, back.scene, &why), why);

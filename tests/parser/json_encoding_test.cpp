@@ -387,3 +387,23 @@ TEST_CASE("X3D JSON: content decides the encoding; glTF and other JSON are told 
   CHECK(encodingFromExtension("b.JSON") == Encoding::Json);
   CHECK(encodingFromExtension("c.x3dj.gz") == Encoding::Json);
 }
+
+TEST_CASE("X3D JSON: an empty node type is an error, not an IMPORTed name (fuzz find)") {
+  // Line 4: `{ "": { "@DEF": "N" } }, { "Group": { "@USE": "N" } }`
+  ReadResult r = readText(doc(R"({ "": { "@DEF": "N" } }, { "Group": { "@USE": "N" } })"));
+  expectAt(r, "unknown-node", 4, 3);
+  expectAt(r, "undefined-use", 4, 39);
+}
+
+TEST_CASE("X3D JSON: a name-spaced attribute of a node is kept as in XML (fuzz find)") {
+  ReadResult x = readSceneFromMemory(
+      "<X3D profile='Full' version='4.0' xmlns:xsd='http://www.w3.org/2001/XMLSchema-instance'>"
+      "<Scene><Group xsd:foo='bar'/></Scene></X3D>",
+      "t.x3d");
+  INFO(describe(x.diagnostics));
+  REQUIRE(x.ok());
+  CHECK(field(*x.scene.rootNodes().at(0), "xsd:foo").value.raw == "bar");
+  const std::string json = writeText(x.scene, Encoding::Json);
+  CHECK(json.find("\"@xsd:foo\": \"bar\"") != std::string::npos);
+  checkRoundTrip(x.scene, Encoding::Json);
+}
