@@ -44,7 +44,8 @@ enum class HAnimRule : std::uint8_t { None, Native, TypeName, ProtoName, ProtoIn
 struct HAnimRecognition {
   HAnimKind kind = HAnimKind::None;
   HAnimRule rule = HAnimRule::None;
-  const parser::ProtoDecl* proto = nullptr;  // rules ProtoName and ProtoInterface
+  // Rules ProtoName and ProtoInterface: the declaration, owned by the scene (or the caller).
+  const parser::ProtoDecl* proto = nullptr;
   // ProtoInterface: the interface fields the rule required and found, in the rule's order.
   std::vector<std::string_view> fields;
 };
