@@ -1,5 +1,6 @@
 // hanim export IN -o OUT.x3d [--html [--viewer x_ite|x3dom]] [--force] [--json]: X3D 4.0 for
-// the web viewers (hanim/x3d4_export.h), and with --html a page beside it that plays it in
+// the web viewers (hanim/x3d4_export.h; H-Anim 1.1 PROTO humanoids upgraded first,
+// hanim/upgrade.h), and with --html a page beside it that plays it in
 // X_ITE (web_page.h) or in X3DOM with our HAnim component (x3dom_page.h).
 // hanim export IN -o OUT.glb|.gltf|.vrm [--vrm0] [--force] [--json]: glTF 2.0 / VRM instead
 // (gltf/write_gltf.h through cli/gltf_output.h).
@@ -13,6 +14,7 @@
 #include "cli/read_input.h"
 #include "cli/web_page.h"
 #include "cli/x3dom_page.h"
+#include "hanim/upgrade.h"
 #include "hanim/x3d4_export.h"
 #include "parser/read.h"
 #include "parser/write.h"
@@ -43,7 +45,25 @@ nlohmann::json reportJson(const X3d4ExportReport& r) {
           {"segmentsAdded", r.segmentsAdded},
           {"motionsMoved", r.motionsMoved},
           {"defaultsRemoved", r.defaultsRemoved},
+          {"fieldsAsMetadata", r.fieldsAsMetadata},
+          {"fieldsDropped", r.fieldsDropped},
+          {"fieldsRetyped", r.fieldsRetyped},
+          {"viewpointsWrapped", r.viewpointsWrapped},
+          {"skeletonNodesWrapped", r.skeletonNodesWrapped},
+          {"skeletonGroupsRemoved", r.skeletonGroupsRemoved},
           {"unknownNodeTypes", r.unknownNodeTypes}};
+}
+
+// An H-Anim 1.1 / 200x PROTO humanoid is upgraded first, as `hanim upgrade` does with its
+// defaults, so that the file written is the one `upgrade` then `export` would write.
+void upgradeProtoHumanoids(parser::Scene& scene, parser::Diagnostics& diags) {
+  const parser::Node* p = findProtoHumanoid(scene);
+  if (!p) return;
+  diags.add(parser::Severity::Note, "upgraded", scene.sourcePath, p->loc,
+            "humanoid '" + p->type +
+                "' is a PROTO instance (H-Anim 1.1 / 200x): upgraded to native X3D 4.0 HAnim "
+                "nodes first, as `hanim upgrade` does");
+  upgradeScene(scene, UpgradeOptions{}, diags);
 }
 
 int run(const Opts& o) {
@@ -88,6 +108,7 @@ int run(const Opts& o) {
     std::cerr << o.in << ": error: not exported (" << r.diagnostics.errorCount() << " errors)\n";
     return r.scene.body.statements.empty() ? kExitUnreadable : kExitErrors;
   }
+  upgradeProtoHumanoids(r.scene, diags);
   X3d4ExportReport report = prepareForX3d4(r.scene, diags);
   bool ok = report.ok && parser::writeSceneFile(r.scene, o.out.path, *enc, diags);
   if (ok && o.html) {
@@ -122,8 +143,9 @@ void addExportCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand(
       "export",
-      "Write X3D 4.0 for web viewers (X_ITE, X3DOM): HAnim lists filled, profile and "
-      "components from the nodes used, defaults left out; --html adds a page that plays it. "
+      "Write X3D 4.0 for web viewers (X_ITE, X3DOM): H-Anim 1.1 PROTO humanoids upgraded, HAnim "
+      "lists filled, profile and components from the nodes used, defaults left out; --html adds a "
+      "page that plays it. "
       "Or glTF 2.0 / VRM by the output's extension (.glb, .gltf, .vrm)");
   cmd->footer(
       "glTF outputs (.glb binary; .gltf one JSON file with its buffers and textures embedded as\n"

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <unordered_set>
 
 #include "hanim/checks.h"
 #include "hanim/detail/upgrade_steps.h"
@@ -30,13 +29,6 @@ std::string nmtoken(const std::string& s) {
   return out;
 }
 
-NodePtr newNode(const std::string& type) {
-  auto n = std::make_shared<Node>();
-  n->type = type;
-  n->info = parser::findNodeType(type);
-  return n;
-}
-
 bool isInstance(const Node& n) { return n.proto != nullptr; }
 
 class ContentRules {
@@ -48,10 +40,8 @@ class ContentRules {
     std::vector<NodePtr> nodes;
     parser::forEachNode(scene_.body, [&](const NodePtr& n) { nodes.push_back(n); });
     for (const NodePtr& n : nodes) {
-      vendorFields(*n);
       if (!n->info || hanimKind(*n) == HAnimKind::None) continue;
       name(*n);
-      if (hanimKind(*n) == HAnimKind::Humanoid) humanoid(*n);
       if (hanimKind(*n) == HAnimKind::Joint) joint(*n);
     }
   }
@@ -63,17 +53,6 @@ class ContentRules {
 
   void warn(std::string code, const Node& n, std::string msg) {
     diags_.warning(std::move(code), scene_.sourcePath, n.loc, std::move(msg));
-  }
-
-  // Browser extensions of standard nodes (H3D's FontStyle.renderType) are not X3D 4.0.
-  void vendorFields(Node& n) {
-    if (!n.info) return;
-    std::erase_if(n.fields, [&](const Field& f) {
-      if (!parser::isVendorField(n.type, f.name) || n.info->findField(f.name)) return false;
-      diags_.warning("vendor-field-dropped", scene_.sourcePath, f.loc,
-                     n.type + "." + f.name + " is a browser extension, not X3D 4.0; dropped");
-      return true;
-    });
   }
 
   // X3D 4.0 names are NMTOKENs: an empty name is left out, other characters become `_`.
@@ -93,44 +72,6 @@ class ContentRules {
            n.type + " name '" + old + "' is not an X3D NMTOKEN; written as '" + fixed + "'");
       return;
     }
-  }
-
-  // X3D lists only HAnimSites in `viewpoints`; a 1.1 humanoid lists the Viewpoints themselves.
-  void humanoid(Node& h) {
-    Field* vp = h.field("viewpoints");
-    if (vp) {
-      std::unordered_set<std::string> used;
-      for (NodePtr& v : vp->value.nodes) {
-        if (!v || hanimKind(*v) == HAnimKind::Site) continue;
-        std::string base = v->def;
-        if (base.empty())
-          if (const Field* d = v->field("description"); d && !d->value.strings.empty())
-            base = d->value.strings[0];
-        if (base.empty()) base = "viewpoint";
-        base = nmtoken(base);
-        std::string siteName = base + "_view";
-        for (int k = 2; !used.insert(siteName).second; ++k)
-          siteName = base + "_" + std::to_string(k) + "_view";
-        NodePtr site = newNode("HAnimSite");
-        detail::setStringField(*site, "name", siteName);
-        detail::setNodesField(*site, "children", FieldType::MFNode)->value.nodes = {v};
-        site->loc = v->loc;
-        warn("viewpoint-wrapped", *v,
-             v->type + (v->def.empty() ? "" : " " + v->def) +
-                 " in the humanoid's viewpoints is wrapped in HAnimSite '" + siteName +
-                 "' (X3D lists sites there)");
-        v = site;
-        ++report_.viewpointsWrapped;
-      }
-    }
-    if (Field* sk = h.field("skeleton"))
-      for (const NodePtr& c : sk->value.nodes)
-        if (c && !isInstance(*c) && hanimKind(*c) != HAnimKind::Joint &&
-            hanimKind(*c) != HAnimKind::Site)
-          warn("child-not-allowed", *c,
-               "a " + c->type +
-                   " in the humanoid's skeleton is not allowed by X3D 4.0 (only "
-                   "HAnimJoint and HAnimSite)");
   }
 
   // An HAnimJoint holds joints, segments (and displacers); anything else moves into its only
@@ -233,8 +174,10 @@ UpgradeReport upgradeScene(parser::Scene& scene, const UpgradeOptions& options,
   }
   upgrade_impl::ContentRules(scene, report, diagnostics).run();
   upgrade_impl::setVersionAndLoa(scene, options, report, diagnostics);
+  // Viewpoints, skeleton content and fields X3D 4.0 lacks are export rules (x3d4_export.h).
   X3d4ExportReport web = prepareForX3d4(scene, diagnostics);
   report.x3d4 = web.ok;
+  report.viewpointsWrapped = web.viewpointsWrapped;
   if (scene.encoding == parser::Encoding::Vrml97) scene.encoding = parser::Encoding::Xml;
   return report;
 }

@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "hanim/detail/x3d4_export_steps.h"
 #include "hanim/humanoid.h"
 #include "hanim/x3d4_export_components.h"
 #include "parser/node_table.h"
@@ -93,23 +94,14 @@ class DefRenamer {
       : scene_(scene), diags_(d), report_(r) {}
 
   void run() {
-    // Every name the file spells is reserved first, so a generated `_2` never takes a name that
-    // a later node owns.
-    parser::forEachNode(scene_.body, [&](const NodePtr& n) {
-      if (!n->def.empty()) registry.reserved.insert(n->def);
+    // Every name the file spells, PROTO bodies included (an XML document has one ID space), is
+    // reserved first, so a generated `_2` never takes a name that a later node owns.
+    detail::forEachBody(scene_.body, [&](Body& b) {
+      parser::forEachNode(b, [&](const NodePtr& n) {
+        if (!n->def.empty()) registry.reserved.insert(n->def);
+      });
     });
-    for (Statement& s : scene_.body.statements) {
-      if (NodePtr* n = std::get_if<NodePtr>(&s)) {
-        node(*n);
-      } else if (parser::Route* r = std::get_if<parser::Route>(&s)) {
-        r->fromNode = current(r->fromNode);
-        r->toNode = current(r->toNode);
-      } else if (parser::Export* e = std::get_if<parser::Export>(&s)) {
-        e->localDef = current(e->localDef);
-      } else if (parser::Import* im = std::get_if<parser::Import>(&s)) {
-        registry.taken.insert(im->as.empty() ? im->exportedName : im->as);
-      }
-    }
+    body(scene_.body);
   }
 
   DefRegistry registry;
@@ -120,6 +112,27 @@ class DefRenamer {
   X3d4ExportReport& report_;
   std::unordered_map<std::string, std::string> current_;
   std::unordered_set<const Node*> seen_;
+
+  // One name scope: the scene, or a PROTO body (whose ROUTEs name its own nodes).
+  void body(Body& b) {
+    std::unordered_map<std::string, std::string> outer = std::move(current_);
+    current_.clear();
+    for (Statement& s : b.statements) {
+      if (NodePtr* n = std::get_if<NodePtr>(&s)) {
+        node(*n);
+      } else if (auto* p = std::get_if<std::shared_ptr<parser::ProtoDecl>>(&s)) {
+        if (*p && !(*p)->external) body((*p)->body);
+      } else if (parser::Route* r = std::get_if<parser::Route>(&s)) {
+        r->fromNode = current(r->fromNode);
+        r->toNode = current(r->toNode);
+      } else if (parser::Export* e = std::get_if<parser::Export>(&s)) {
+        e->localDef = current(e->localDef);
+      } else if (parser::Import* im = std::get_if<parser::Import>(&s)) {
+        registry.taken.insert(im->as.empty() ? im->exportedName : im->as);
+      }
+    }
+    current_ = std::move(outer);
+  }
 
   std::string current(const std::string& name) const {
     auto it = current_.find(name);
@@ -318,6 +331,32 @@ int humanoidFieldRank(const Field& f) {
   return it == kRank.end() ? 13 : it->second;
 }
 
+// Node types whose X3D 4.0 schema content is a fixed sequence of child elements (HAnimHumanoid
+// above is the other): their node fields in that order, which need not be the file's.
+// ParticleSystem: X3DShapeNode's metadata, appearance, geometry, then color, emitter, physics,
+// texCoord (x3d-4.0.xsd).
+const std::vector<std::string_view>* schemaChildOrder(std::string_view type) {
+  static const std::map<std::string_view, std::vector<std::string_view>, std::less<>> kOrder = {
+      {"ParticleSystem",
+       {"metadata", "appearance", "geometry", "color", "emitter", "physics", "texCoord"}},
+  };
+  auto it = kOrder.find(type);
+  return it == kOrder.end() ? nullptr : &it->second;
+}
+
+void orderChildrenForSchema(Node& n) {
+  const NodeTypeInfo* info = builtIn(n);
+  const std::vector<std::string_view>* order = info ? schemaChildOrder(info->name) : nullptr;
+  if (!order) return;
+  auto rank = [&](const Field& f) {
+    if (!parser::isNodeType(f.value.type)) return -1;
+    auto it = std::find(order->begin(), order->end(), f.name);
+    return static_cast<int>(it - order->begin());
+  };
+  std::stable_sort(n.fields.begin(), n.fields.end(),
+                   [&](const Field& a, const Field& b) { return rank(a) < rank(b); });
+}
+
 // ---------------------------------------------------------------------------------------------
 // Motions
 
@@ -405,30 +444,38 @@ void dropBrokenRoutes(Scene& scene, parser::Diagnostics& d) {
 
 }  // namespace x3d4_export_detail
 
+const parser::Node* findProtoHumanoid(const parser::Scene& scene) {
+  const parser::Node* found = nullptr;
+  parser::forEachNode(scene.body, [&](const parser::NodePtr& n) {
+    if (!found && hanimKind(*n) == HAnimKind::Humanoid &&
+        !x3d4_export_detail::isNative(*n, "HAnimHumanoid"))
+      found = n.get();
+  });
+  return found;
+}
+
 X3d4ExportReport prepareForX3d4(parser::Scene& scene, parser::Diagnostics& diagnostics) {
   using namespace x3d4_export_detail;
   X3d4ExportReport report;
 
+  if (const Node* p = findProtoHumanoid(scene)) {
+    diagnostics.error("proto-humanoid", scene.sourcePath, p->loc,
+                      "humanoid '" + p->type +
+                          "' is a PROTO instance (H-Anim 1.1): run `hanim upgrade` first to "
+                          "make native X3D HAnim nodes");
+    return report;
+  }
   std::vector<NodePtr> humanoids;
-  bool protoHumanoid = false;
   parser::forEachNode(scene.body, [&](const NodePtr& n) {
-    if (hanimKind(*n) != HAnimKind::Humanoid) return;
-    if (isNative(*n, "HAnimHumanoid")) {
-      humanoids.push_back(n);
-    } else if (!protoHumanoid) {
-      protoHumanoid = true;
-      diagnostics.error("proto-humanoid", scene.sourcePath, n->loc,
-                        "humanoid '" + n->type +
-                            "' is a PROTO instance (H-Anim 1.1): run `hanim upgrade` first to "
-                            "make native X3D HAnim nodes");
-    }
+    if (isNative(*n, "HAnimHumanoid")) humanoids.push_back(n);
   });
-  if (protoHumanoid) return report;
   report.humanoids = static_cast<int>(humanoids.size());
 
   DefRenamer renamer(scene, diagnostics, report);
   renamer.run();
   DefRegistry& defs = renamer.registry;
+  detail::fieldsForX3d4(scene, diagnostics, report);
+  for (const NodePtr& h : humanoids) detail::humanoidContentForX3d4(*h, scene, diagnostics, report);
   dropBrokenRoutes(scene, diagnostics);
 
   // Motions outside a humanoid are played by no one in X_ITE: give them to the only humanoid.
@@ -505,8 +552,10 @@ X3d4ExportReport prepareForX3d4(parser::Scene& scene, parser::Diagnostics& diagn
     });
   }
 
-  parser::forEachNode(scene.body,
-                      [&](const NodePtr& n) { report.defaultsRemoved += removeDefaults(*n); });
+  parser::forEachNode(scene.body, [&](const NodePtr& n) {
+    report.defaultsRemoved += removeDefaults(*n);
+    orderChildrenForSchema(*n);
+  });
 
   std::set<std::string> unknown;
   std::vector<ComponentUse> used = componentsUsed(scene, &unknown);

@@ -242,14 +242,16 @@ TEST_CASE("hanim export --html writes the page and X_ITE's files beside it") {
   CHECK_FALSE(fs::exists(out));
 }
 
-TEST_CASE("hanim export refuses PROTO humanoids, VRML97 output and an existing output") {
+TEST_CASE("hanim export upgrades PROTO humanoids; refuses VRML97 output and an existing output") {
   TempDir tmp;
+  // An H-Anim 1.1 PROTO humanoid is upgraded first, with a note (x3d4_schema_test.cpp compares
+  // the file with `upgrade` then `export`).
   fs::path wrl = hanim::test::sourceDir() / "models" / "course_skeleton.wrl";
   auto r = runHanim("export " + shellQuote(wrl.string()) + " -o " +
                     shellQuote((tmp.path / "c.x3d").string()));
-  CHECK(r.exitCode == 1);
-  CHECK(r.err.find("hanim upgrade") != std::string::npos);
-  CHECK_FALSE(fs::exists(tmp.path / "c.x3d"));
+  CHECK(r.exitCode == 0);
+  CHECK(r.err.find("note: humanoid 'Humanoid' is a PROTO instance") != std::string::npos);
+  CHECK(slurp(tmp.path / "c.x3d").find("<HAnimHumanoid") != std::string::npos);
 
   fs::path x3d = hanim::test::sourceDir() / "models" / "loa1_humanoid.x3d";
   CHECK(runHanim("export " + shellQuote(x3d.string()) + " -o " +
