@@ -19,18 +19,18 @@
 //      ROUTEs, EXPORTs and HAnimMotion `joints`. A name whose 2019 name another node of the
 //      humanoid already has is kept.
 //   4. X3D 4.0 content rules: names become NMTOKENs (spaces -> `_`; empty names are removed);
-//      a Viewpoint in a humanoid's `viewpoints` is wrapped in an HAnimSite "<DEF>_view" (X3D
-//      lists sites there); children of an HAnimJoint other than joints, segments and PROTO
-//      instances move into the joint's only HAnimSegment (same coordinate system), an
-//      HAnimDisplacer into `displacers`.
+//      children of an HAnimJoint other than joints, segments and PROTO instances move into the
+//      joint's only HAnimSegment (same coordinate system), an HAnimDisplacer into `displacers`.
 //   5. Per humanoid: `loa` from the joint set (checks.h actualLoa), or the one asked for; then
-//      the web export rules (x3d4_export.h prepareForX3d4: unique DEFs, filled joints /
-//      segments / sites lists, no defaults, so no `version` either since X3D 4.0 allows only
-//      its default "2.0"; the X3D 4.0 header with the HAnim component).
+//      the web export rules (x3d4_export.h prepareForX3d4: unique DEFs, fields X3D 4.0 lacks
+//      as metadata, Viewpoints in `viewpoints` and other nodes in `skeleton` wrapped in
+//      HAnimSites, filled joints / segments / sites lists, no defaults, so no `version` either
+//      since X3D 4.0 allows only its default "2.0"; the X3D 4.0 header with the HAnim
+//      component).
 // Diagnostics: warnings (located at the node, field or ROUTE) for everything that cannot be
 // expressed or was changed in a way a reader should know: "proto-field-as-metadata",
 // "proto-field-dropped", "proto-body-dropped", "proto-not-hanim", "name-kept", "name-changed",
-// "def-kept", "viewpoint-wrapped", "child-moved", "child-not-allowed", "route-unknown-field",
+// "def-kept", "child-moved", "child-not-allowed", "route-unknown-field",
 // "loa-above-content", plus those of inlineProtoInstances and prepareForX3d4.
 #pragma once
 
