@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "hanim/detail/upgrade_steps.h"
+#include "hanim/detail/x3d4_export_steps.h"
 #include "parser/node_table.h"
 #include "parser/value_text.h"
 
@@ -96,42 +97,6 @@ NodePtr newNode(const std::string& type) {
   n->type = type;
   n->info = parser::findNodeType(type);
   return n;
-}
-
-// One Metadata* node holding a field value X3D has no field for; nullptr for node values that
-// are not metadata.
-NodePtr metadataFor(const std::string& name, const FieldValue& v) {
-  FieldValue value = v;
-  std::string type;
-  const FieldType t = parser::singleOf(v.type);
-  if (v.type == FieldType::Unknown) {
-    type = "MetadataString";
-    value.type = FieldType::MFString;
-    value.strings = {v.raw};
-  } else if (parser::isStringType(t)) {
-    type = "MetadataString";
-    value.type = FieldType::MFString;
-  } else if (parser::isBoolType(t)) {
-    type = "MetadataBoolean";
-    value.type = FieldType::MFBool;
-  } else if (parser::isIntegerType(t)) {
-    type = "MetadataInteger";
-    value.type = FieldType::MFInt32;
-  } else if (parser::isNodeType(t)) {
-    for (const NodePtr& c : v.nodes)
-      if (!c || !c->type.starts_with("Metadata")) return nullptr;
-    type = "MetadataSet";
-    value.type = FieldType::MFNode;
-  } else {
-    const std::string_view tn = parser::fieldTypeName(t);
-    const bool dbl = t == FieldType::SFDouble || t == FieldType::SFTime || tn.ends_with("d");
-    type = dbl ? "MetadataDouble" : "MetadataFloat";
-    value.type = dbl ? FieldType::MFDouble : FieldType::MFFloat;
-  }
-  NodePtr m = newNode(type);
-  setStringField(*m, "name", name);
-  m->fields.push_back(Field{"value", std::move(value), {}});
-  return m;
 }
 
 class Converter {
