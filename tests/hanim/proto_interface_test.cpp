@@ -2,6 +2,10 @@
 // the humanoid builder on both encodings, the rules' edges, and upgrade of such a file.
 #include <doctest/doctest.h>
 
+#include <filesystem>
+#include <functional>
+#include <set>
+
 #include "hanim/forward_kinematics.h"
 #include "hanim/humanoid.h"
 #include "hanim/node_kind.h"
@@ -267,5 +271,50 @@ TEST_SUITE("hanim") {
       }
       CHECK(ga.worldSites == gb.worldSites);
     }
+  }
+
+  TEST_CASE("corpus: no PROTO but the H-Anim ones has the H-Anim interface") {
+    if (!test::haveShared()) return;
+    namespace fs = std::filesystem;
+    // Every declaration of every X3D / VRML file of both corpora, under a neutral name: the
+    // interface rule alone must find exactly the PROTOs named like H-Anim nodes.
+    std::set<std::string> missed, falsePositives;
+    int decls = 0, hanim = 0;
+    std::function<void(const parser::Body&, const std::string&)> visit =
+        [&](const parser::Body& body, const std::string& file) {
+          for (const parser::Statement& st : body.statements) {
+            const auto* p = std::get_if<std::shared_ptr<parser::ProtoDecl>>(&st);
+            if (!p || !*p) continue;
+            parser::ProtoDecl neutral = **p;
+            neutral.name = "Zz";
+            const HAnimKind byName = recogniseHAnimProto(**p).kind;
+            const HAnimKind byInterface = recogniseHAnimProto(neutral).kind;
+            ++decls;
+            hanim += byName != HAnimKind::None ? 1 : 0;
+            const std::string what = file + ": " + (*p)->name;
+            if (byName != HAnimKind::None && byInterface != byName) missed.insert(what);
+            if (byName == HAnimKind::None && byInterface != HAnimKind::None)
+              falsePositives.insert(what);
+            if (!(*p)->external) visit((*p)->body, file);
+          }
+        };
+    for (const fs::path root : {test::sharedDir() / "conformance", test::external("")})
+      for (const auto& e : fs::recursive_directory_iterator(root)) {
+        const std::string ext = e.path().extension().string();
+        if (!e.is_regular_file() || (ext != ".wrl" && ext != ".x3d" && ext != ".x3dv")) continue;
+        parser::ReadResult r = test::readModelFile(e.path());
+        visit(r.scene.body, fs::relative(e.path(), test::sharedDir()).string());
+      }
+    MESSAGE(decls << " PROTO declarations, " << hanim << " of them H-Anim");
+    CHECK(decls > 100);
+    // Named like H-Anim with a `name` field, as a text search of the files also counts: nancy 3,
+    // gunner 5, DiamondMan 4, OpenHRP sample1 3, xj3d sfstring_blank.x3d 1.
+    CHECK(hanim == 16);
+    for (const std::string& f : falsePositives) INFO("false positive: " << f);
+    CHECK(falsePositives.empty());
+    // Only xj3d's sfstring_blank.x3d test PROTO Humanoid (just a `name` field) is H-Anim by its
+    // name alone.
+    CHECK(missed == std::set<std::string>{
+                        "conformance/xj3d-parsetest/valid/exporter/sfstring_blank.x3d: Humanoid"});
   }
 }
