@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "gltf/data_url.h"
 #include "gltf/detail/gltf_scene.h"
@@ -182,6 +183,9 @@ std::string withDefaultInverseBindMatrices(std::string_view bytes, nlohmann::jso
 struct LoadContext {
   GltfSource* src;
   std::size_t maxBytes;
+  // When set, files are read only where checkUris would let them be (the fast path, which has
+  // not run checkUris); a refused read fails the load, and the checked path reports it.
+  std::optional<bool> guardAllowOutside;
 };
 
 bool captureImage(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
@@ -208,10 +212,27 @@ bool fileExists(const std::string& path, void*) {
 }
 // No ~ or $VAR expansion: URIs are file names, already checked.
 std::string keepPath(const std::string& path, void*) { return path; }
+// The URI TinyGLTF joined to the model's folder, back as written relative to the model.
+std::string relativeToModel(const std::string& model, const std::string& path) {
+  const std::string dir = std::filesystem::path(model).parent_path().string();
+  if (dir.empty()) return path;
+  if (path.size() > dir.size() && path.compare(0, dir.size(), dir) == 0 && path[dir.size()] == '/')
+    return path.substr(dir.size() + 1);
+  return path;
+}
+
 bool readWhole(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                void* user) {
+  const auto* ctx = static_cast<LoadContext*>(user);
+  if (ctx->guardAllowOutside &&
+      parser::resolveLocalUrl(ctx->src->file, relativeToModel(ctx->src->file, path),
+                              *ctx->guardAllowOutside)
+          .path.empty()) {
+    if (err) *err += "'" + path + "' refused";
+    return false;
+  }
   std::string bytes, error;
-  if (!parser::readFileBytes(path, bytes, static_cast<LoadContext*>(user)->maxBytes, error)) {
+  if (!parser::readFileBytes(path, bytes, ctx->maxBytes, error)) {
     if (err) *err += error;
     return false;
   }
@@ -225,6 +246,7 @@ bool refuseWrite(std::string*, const std::string&, const std::vector<unsigned ch
 bool loadModel(std::string_view bytes, const std::string& name, LoadContext& ctx,
                tinygltf::Model& model, parser::Diagnostics& diags) {
   tinygltf::TinyGLTF loader;
+  loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
   loader.SetImageLoader(&captureImage, &ctx);
   loader.SetFsCallbacks({&fileExists, &keepPath, &readWhole, &refuseWrite, &ctx});
   std::string err, warn;
@@ -279,13 +301,10 @@ void addOtherMeshes(detail::BuildContext& ctx, const std::set<int>& claimed) {
   }
 }
 
-void buildScene(const GltfSource& src, const nlohmann::json& j, const GltfReadOptions& options,
-                parser::Scene& scene) {
+void buildScene(const GltfSource& src, const GltfReadOptions& options, parser::Scene& scene) {
   detail::NodeGraph graph;
   if (!detail::buildNodeGraph(src, graph)) return;
-  std::string ext;
-  if (auto it = j.find("extensions"); it != j.end()) ext = it->dump();
-  const detail::VrmInfo vrm = detail::readVrmInfo(src, ext);
+  const detail::VrmInfo vrm = detail::readVrmInfo(src, src.model->extensions_json_string);
   const std::vector<detail::HumanoidGroup> groups = detail::findHumanoids(src, graph, vrm);
   if (src.diags->hasErrors()) return;
   detail::BuildContext ctx{src, graph, vrm, options.names, scene, {}, detail::Appearances(src), {}};
@@ -309,6 +328,38 @@ bool isGltf(std::string_view b) {
   return topLevelHasKey(b.substr(i), "asset") && !topLevelHasKey(b.substr(i), "X3D");
 }
 
+namespace {
+
+// The common case, one JSON parse (TinyGLTF's): a file whose skins all have inverse bind
+// matrices and whose files are all inside the model's folder loads at once.
+bool loadDirectly(std::string_view bytes, GltfSource& src, const GltfReadOptions& options,
+                  tinygltf::Model& model, parser::Diagnostics& diags) {
+  parser::Diagnostics scratch;
+  LoadContext ctx{&src, options.read.limits.maxFileBytes, options.read.allowOutsideFolder};
+  if (!loadModel(bytes, src.file, ctx, model, scratch)) return false;
+  diags.append(scratch);
+  return true;
+}
+
+// Every other file: parsed here first, so that bad JSON, refused URIs and bad values are
+// reported at their JSON pointer and line:column; skins without inverse bind matrices get
+// identity ones (Debian's TinyGLTF refuses them); then TinyGLTF loads the result.
+bool loadChecked(std::string_view bytes, std::string_view json, GltfSource& src,
+                 const GltfReadOptions& options, tinygltf::Model& model,
+                 parser::Diagnostics& diags) {
+  nlohmann::json j;
+  if (!parseJson(json, src.file, !isGlb(bytes), j, diags)) return false;
+  if (!checkUris(src, j, options.read.allowOutsideFolder)) return false;
+  model = tinygltf::Model();
+  src.imageBytes.clear();
+  src.imageMime.clear();
+  LoadContext ctx{&src, options.read.limits.maxFileBytes, std::nullopt};
+  const std::string loadable = withDefaultInverseBindMatrices(bytes, j);
+  return loadModel(loadable, src.file, ctx, model, diags);
+}
+
+}  // namespace
+
 parser::ReadResult readGltfFromMemory(std::string_view bytes, const std::string& name,
                                       const GltfReadOptions& options) {
   parser::ReadResult r;
@@ -317,21 +368,17 @@ parser::ReadResult readGltfFromMemory(std::string_view bytes, const std::string&
   src.file = name;
   src.diags = &r.diagnostics;
   std::string_view json;
-  nlohmann::json j;
-  if (!jsonText(bytes, name, json, r.diagnostics) ||
-      !parseJson(json, name, !isGlb(bytes), j, r.diagnostics))
-    return r;
+  if (!jsonText(bytes, name, json, r.diagnostics)) return r;
   if (!isGlb(bytes)) src.locations.emplace(json);
-  if (!checkUris(src, j, options.read.allowOutsideFolder)) return r;
   tinygltf::Model model;
-  LoadContext ctx{&src, options.read.limits.maxFileBytes};
-  const std::string loadable = withDefaultInverseBindMatrices(bytes, j);
-  if (!loadModel(loadable, name, ctx, model, r.diagnostics)) return r;
+  if (!loadDirectly(bytes, src, options, model, r.diagnostics) &&
+      !loadChecked(bytes, json, src, options, model, r.diagnostics))
+    return r;
   src.model = &model;
   src.imageBytes.resize(model.images.size());
   src.imageMime.resize(model.images.size());
   sceneHeader(r.scene, model);
-  buildScene(src, j, options, r.scene);
+  buildScene(src, options, r.scene);
   return r;
 }
 

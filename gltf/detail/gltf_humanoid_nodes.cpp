@@ -98,9 +98,19 @@ NodePtr jointNode(BuildContext& ctx, int node, const std::string& name,
   return j;
 }
 
-// Per group joint: skin vertex indices and weights, summed when one vertex lists a joint twice.
+// Per group joint: skin vertex indices (ascending: vertices are added in order) and weights,
+// summed when one vertex lists a joint twice.
 struct Influences {
-  std::vector<std::map<std::uint32_t, double>> byJoint;
+  std::vector<std::vector<double>> index, weight;
+  explicit Influences(std::size_t joints) : index(joints), weight(joints) {}
+  void add(int joint, std::uint32_t vertex, double w) {
+    if (!index[joint].empty() && index[joint].back() == vertex) {
+      weight[joint].back() += w;
+      return;
+    }
+    index[joint].push_back(vertex);
+    weight[joint].push_back(w);
+  }
 };
 
 // glTF weights sum to 1 per vertex; a file whose weights do not is read the way three.js
@@ -109,6 +119,10 @@ struct Influences {
 int addInfluences(const BuildContext& ctx, const HumanoidGroup& g, int skin, const MeshData& m,
                   std::uint32_t first, Influences& inf) {
   const std::vector<int>& joints = ctx.src.model->skins[skin].joints;
+  std::vector<int> groupJoint(joints.size(), -1);  // skin joint -> group joint
+  for (std::size_t k = 0; k < joints.size(); ++k)
+    if (auto it = g.jointOfNode.find(joints[k]); it != g.jointOfNode.end())
+      groupJoint[k] = it->second;
   int normalised = 0;
   for (std::size_t v = 0; v < m.positions.size(); ++v) {
     double sum = 0;
@@ -127,8 +141,8 @@ int addInfluences(const BuildContext& ctx, const HumanoidGroup& g, int skin, con
                             std::to_string(joints.size()) + " joints");
           return normalised;
         }
-        auto it = g.jointOfNode.find(joints[ji]);
-        if (it != g.jointOfNode.end()) inf.byJoint[it->second][first + v] += scale ? w / sum : w;
+        if (groupJoint[ji] >= 0)
+          inf.add(groupJoint[ji], first + static_cast<std::uint32_t>(v), scale ? w / sum : w);
       }
   }
   return normalised;
@@ -235,16 +249,11 @@ void setBindings(const BuildContext& ctx, const std::vector<Mat4>& b,
   parser::setNumbers(humanoid, "jointBindingScales", FieldType::MFVec3f, std::move(scl));
 }
 
-void setWeights(const Influences& inf, const std::vector<NodePtr>& joints) {
+void setWeights(Influences& inf, const std::vector<NodePtr>& joints) {
   for (std::size_t j = 0; j < joints.size(); ++j) {
-    if (inf.byJoint[j].empty()) continue;
-    std::vector<double> idx, w;
-    for (const auto& [v, weight] : inf.byJoint[j]) {
-      idx.push_back(v);
-      w.push_back(weight);
-    }
-    parser::setNumbers(*joints[j], "skinCoordIndex", FieldType::MFInt32, std::move(idx));
-    parser::setNumbers(*joints[j], "skinCoordWeight", FieldType::MFFloat, std::move(w));
+    if (inf.index[j].empty()) continue;
+    parser::setNumbers(*joints[j], "skinCoordIndex", FieldType::MFInt32, std::move(inf.index[j]));
+    parser::setNumbers(*joints[j], "skinCoordWeight", FieldType::MFFloat, std::move(inf.weight[j]));
   }
 }
 
@@ -270,7 +279,7 @@ void buildSkin(BuildContext& ctx, const HumanoidGroup& g, const std::vector<Node
   if (!parts.meshes[0].normals.empty())
     normal = parser::makeNode("Normal", ctx.defs.make(humanoid.def + "_skinNormal"));
   std::vector<double> pts, ns;
-  Influences inf{std::vector<std::map<std::uint32_t, double>>(g.joints.size())};
+  Influences inf(g.joints.size());
   int normalised = 0;
   for (std::size_t i = 0; i < parts.meshes.size(); ++i) {
     const MeshData& m = parts.meshes[i];

@@ -73,6 +73,39 @@ double component(const unsigned char* p, int type, bool normalized) {
   }
 }
 
+// Every element's components, one component type per loop (the type is known once).
+template <class T>
+void copyElements(const unsigned char* data, std::size_t count, std::size_t stride, int components,
+                  double divisor, double low, double* out) {
+  for (std::size_t i = 0; i < count; ++i)
+    for (int c = 0; c < components; ++c) {
+      T v;
+      std::memcpy(&v, data + i * stride + c * sizeof(T), sizeof(T));
+      out[i * components + c] = divisor == 0 ? double(v) : std::max(v / divisor, low);
+    }
+}
+
+void copyComponents(const unsigned char* data, std::size_t count, std::size_t stride,
+                    int components, int type, bool normalized, double* out) {
+  const auto n = [&](double max) { return normalized ? max : 0.0; };  // 0: not normalised
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return copyElements<float>(data, count, stride, components, 0, 0, out);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return copyElements<std::uint8_t>(data, count, stride, components, n(255), 0, out);
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+      return copyElements<std::int8_t>(data, count, stride, components, n(127), -1, out);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return copyElements<std::uint16_t>(data, count, stride, components, n(65535), 0, out);
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+      return copyElements<std::int16_t>(data, count, stride, components, n(32767), -1, out);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+      return copyElements<std::uint32_t>(data, count, stride, components, 0, 0, out);
+    default:
+      return;  // left at zero
+  }
+}
+
 // The bytes of buffer view `index` from `offset` on, checked against its buffer.
 bool viewBytes(const GltfSource& src, int index, std::size_t offset, const unsigned char*& data,
                std::size_t& size, const std::string& from) {
@@ -166,10 +199,7 @@ bool readDense(const GltfSource& src, int index, const tinygltf::Accessor& a, co
     src.error("gltf-accessor-range", ptr + "/count", "the buffer view is too short");
     return false;
   }
-  for (std::size_t i = 0; i < a.count; ++i)
-    for (int c = 0; c < l.components; ++c)
-      out[i * l.components + c] =
-          component(data + i * stride + c * l.componentSize, a.componentType, a.normalized);
+  copyComponents(data, a.count, stride, l.components, a.componentType, a.normalized, out.data());
   return true;
 }
 
