@@ -97,7 +97,7 @@ class Converter {
                        : std::string("not X3D JSON: the top-level object has no \"X3D\" member"));
       return false;
     }
-    XmlNode* el = element("X3D", x3d->offset);
+    XmlNode* el = element("X3D", x3d->keyOffset);
     std::vector<Attr> attrs;
     Children kids;
     checkDuplicates(*x3d);

@@ -46,7 +46,11 @@ bool parseVersion(std::string_view v, int& major, int& minor) {
 
 XmlReader::XmlReader(std::string_view text, const std::string& name, const ReadOptions& options,
                      ReadResult& out, const XmlTreeLocations* locations)
-    : text_(text), name_(name), options_(options), out_(out), source_(text),
+    : text_(text),
+      name_(name),
+      options_(options),
+      out_(out),
+      source_(text),
       locations_(locations) {}
 
 void XmlReader::error(const char* code, SourceLoc loc, std::string msg) {
@@ -134,10 +138,13 @@ void XmlReader::readDocument(const XmlTree& tree) {
   // corpus file has one); a missing version only a warning (many valid files omit it), and
   // the reader then assumes 4.0.
   if (!findAttr(root, "profile"))
-    error("missing-profile", rootLoc, "<X3D> has no 'profile' attribute (required)");
+    error("missing-profile", rootLoc,
+          locations_ ? "\"X3D\" has no \"@profile\" (required)"
+                     : "<X3D> has no 'profile' attribute (required)");
   if (!findAttr(root, "version") || scene.version.empty())
     warning("missing-version", rootLoc,
-            "<X3D> has no 'version' attribute (required); assuming 4.0");
+            locations_ ? "\"X3D\" has no \"@version\" (required); assuming 4.0"
+                       : "<X3D> has no 'version' attribute (required); assuming 4.0");
   int major = 4, minor = 0;
   if (!scene.version.empty() && !parseVersion(scene.version, major, minor))
     warning("bad-version", attrLoc("version", rootLoc),
@@ -219,7 +226,9 @@ void XmlReader::readDocument(const XmlTree& tree) {
       }
     }
   }
-  if (!sawScene && !reportedMissing) error("missing-scene", rootLoc, "<X3D> has no <Scene>");
+  if (!sawScene && !reportedMissing)
+    error("missing-scene", rootLoc,
+          locations_ ? "\"X3D\" has no \"Scene\"" : "<X3D> has no <Scene>");
   closeScope();
 }
 

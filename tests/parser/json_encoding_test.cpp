@@ -407,3 +407,12 @@ TEST_CASE("X3D JSON: a name-spaced attribute of a node is kept as in XML (fuzz f
   CHECK(json.find("\"@xsd:foo\": \"bar\"") != std::string::npos);
   checkRoundTrip(x.scene, Encoding::Json);
 }
+
+TEST_CASE("X3D JSON: a header without profile, version or Scene is told in JSON's words") {
+  ReadResult r = readText("{\"X3D\": {\"encoding\": \"UTF-8\"}}");
+  expectAt(r, "missing-profile", 1, 2);
+  CHECK(r.diagnostics.find("missing-profile")->message == "\"X3D\" has no \"@profile\" (required)");
+  expectAt(r, "missing-version", 1, 2, Severity::Warning);
+  expectAt(r, "missing-scene", 1, 2);
+  CHECK(r.diagnostics.find("missing-scene")->message == "\"X3D\" has no \"Scene\"");
+}
