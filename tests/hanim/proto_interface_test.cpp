@@ -298,7 +298,7 @@ TEST_SUITE("hanim") {
             if (!(*p)->external) visit((*p)->body, file);
           }
         };
-    for (const fs::path root : {test::sharedDir() / "conformance", test::external("")})
+    for (const fs::path& root : {test::sharedDir() / "conformance", test::external("")})
       for (const auto& e : fs::recursive_directory_iterator(root)) {
         const std::string ext = e.path().extension().string();
         if (!e.is_regular_file() || (ext != ".wrl" && ext != ".x3d" && ext != ".x3dv")) continue;
