@@ -64,16 +64,6 @@ std::vector<T> accessorData(const tinygltf::Model& m, int index, int components)
   return out;
 }
 
-std::vector<std::uint32_t> indices(const tinygltf::Model& m, int index) {
-  const tinygltf::Accessor& a = m.accessors[index];
-  std::vector<std::uint32_t> out;
-  if (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
-    for (std::uint16_t i : accessorData<std::uint16_t>(m, index, 1)) out.push_back(i);
-  else
-    out = accessorData<std::uint32_t>(m, index, 1);
-  return out;
-}
-
 struct NodeTrs {
   Eigen::Vector3d t = Eigen::Vector3d::Zero(), s = Eigen::Vector3d::Ones();
   Eigen::Vector4d r{0, 0, 0, 1};  // x y z w
