@@ -71,7 +71,7 @@ TEST_CASE("hanim convert: every models/ file goes to X3D JSON and back without l
   }
 }
 
-TEST_CASE("hanim convert --to x3dj writes standard output; bad JSON is located, exit 1") {
+TEST_CASE("hanim convert --to x3dj writes standard output, and bad JSON is located with exit 1") {
   std::string text = "#X3D V4.0 utf8\nPROFILE Immersive\nTransform { translation 1 2 3 }\n";
   auto piped = runHanim("convert - - --to x3dj", &text);
   REQUIRE_MESSAGE(piped.exitCode == 0, piped.err);

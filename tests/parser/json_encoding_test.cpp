@@ -368,7 +368,7 @@ TEST_CASE("X3D JSON: nesting deeper than the limit is one located error, no cras
   CHECK(n.diagnostics.find("too-deep"));
 }
 
-TEST_CASE("X3D JSON: content decides the encoding; glTF and other JSON are told apart") {
+TEST_CASE("X3D JSON: content decides the encoding, and glTF and other JSON are told apart") {
   const std::string json = doc(R"({ "Group": {} })");
   CHECK(readSceneFromMemory(json, "a.json").ok());
   CHECK(readSceneFromMemory(json, "a.json").diagnostics.all().empty());
