@@ -60,7 +60,12 @@ class Builder : public nlohmann::json_sax<Json> {
   bool number_unsigned(number_unsigned_t v) override {
     return number(static_cast<double>(v), v == 0);
   }
-  bool number_float(number_float_t v, const string_t&) override { return number(v, false); }
+  bool number_float(number_float_t v, const string_t& text) override {
+    number(v, false);
+    if (v == 0 && text.find_first_of("123456789") < text.find_first_of("eE"))
+      underflows_.push_back({text, numberStart_});  // "1e-400": read as 0, and said so
+    return true;
+  }
   bool string(string_t& v) override {
     add(JsonValue::Kind::String)->string = std::move(v);
     return true;
@@ -88,6 +93,11 @@ class Builder : public nlohmann::json_sax<Json> {
   bool tooDeep() const { return tooDeep_; }
   std::size_t tooDeepAt() const { return tooDeepAt_; }
   const std::string& error() const { return error_; }
+  struct Underflow {
+    std::string text;
+    std::size_t offset;
+  };
+  const std::vector<Underflow>& underflows() const { return underflows_; }
   std::size_t errorAt() const { return errorAt_; }
 
  private:
@@ -136,6 +146,7 @@ class Builder : public nlohmann::json_sax<Json> {
   }
   bool number(double v, bool zero) {
     const std::size_t start = tokenStart();
+    numberStart_ = start;
     if (zero && start < text_.size() && text_[start] == '-') v = -0.0;
     if (!stack_.empty() && stack_.back()->isArray() && stack_.back()->items.empty()) {
       stack_.back()->numbers.push_back(v);
@@ -171,6 +182,8 @@ class Builder : public nlohmann::json_sax<Json> {
   std::size_t tooDeepAt_ = 0;
   std::string error_;
   std::size_t errorAt_ = 0;
+  std::vector<Underflow> underflows_;
+  std::size_t numberStart_ = 0;
 };
 
 // nlohmann_json's message without its "[json.exception.parse_error.101] parse error at line 1,
@@ -205,6 +218,9 @@ bool parseJsonDocument(std::string_view text, const std::string& file, int maxDe
   CountingIterator first(base, base, &taken), last(base + text.size(), base, &taken);
   const bool ok =
       Json::sax_parse(first, last, &b, nlohmann::json::input_format_t::json, true, false);
+  for (const Builder::Underflow& u : b.underflows())
+    diagnostics.warning("number-underflow", file, doc.at(u.offset),
+                        "'" + u.text + "' is too close to zero for a double; read as 0");
   if (ok) return true;
   if (b.tooDeep()) {
     diagnostics.error("too-deep", file, doc.at(b.tooDeepAt()),

@@ -416,3 +416,12 @@ TEST_CASE("X3D JSON: a header without profile, version or Scene is told in JSON'
   expectAt(r, "missing-scene", 1, 2);
   CHECK(r.diagnostics.find("missing-scene")->message == "\"X3D\" has no \"Scene\"");
 }
+
+TEST_CASE("X3D JSON: a number too large is an error, one too close to zero a warning, located") {
+  // Line 4: `{ "Transform": { "@translation": [0, 1e-400, 0] } }`
+  ReadResult u = readText(doc(R"({ "Transform": { "@translation": [0, 1e-400, 0] } })"));
+  expectAt(u, "number-underflow", 4, 38, Severity::Warning);
+  CHECK(u.ok());
+  ReadResult o = readText(doc(R"({ "Transform": { "@translation": [0, 1e400, 0] } })"));
+  expectAt(o, "json-syntax", 4, 42);
+}
