@@ -18,6 +18,7 @@ namespace {
 struct Opts {
   std::string in, to;
   OutputPath out;
+  bool allowErrors = false;
 };
 
 int run(const Opts& o) {
@@ -28,7 +29,8 @@ int run(const Opts& o) {
   if (!checkOutput(o.out, {o.in}, std::cerr)) return kExitErrors;
   parser::ReadResult r = readInput(o.in);
   printDiagnostics(r.diagnostics);
-  if (!r.ok()) {
+  const bool inputErrors = !r.ok();
+  if (inputErrors && (!o.allowErrors || r.scene.body.statements.empty())) {
     std::cerr << o.in << ": error: not converted (" << r.diagnostics.errorCount() << " errors)\n";
     return r.scene.body.statements.empty() ? kExitUnreadable : kExitErrors;
   }
@@ -39,7 +41,10 @@ int run(const Opts& o) {
   if (*enc != parser::Encoding::Vrml97) declareMissingComponents(r.scene, wd);
   bool ok = parser::writeSceneFile(r.scene, o.out.path, *enc, wd);
   printDiagnostics(wd);
-  return ok ? kExitOk : kExitErrors;
+  if (ok && inputErrors)
+    std::cerr << o.in << ": error: converted what was read despite " << r.diagnostics.errorCount()
+              << " errors (--allow-errors)\n";
+  return ok && !inputErrors ? kExitOk : kExitErrors;
 }
 
 void addConvertCommand(CLI::App& app, int& exitCode) {
@@ -59,6 +64,9 @@ void addConvertCommand(CLI::App& app, int& exitCode) {
       ->required();
   cmd->add_option("--to", opts->to, "Output encoding: x3d, x3dv, wrl or x3dj");
   addForceFlag(cmd, opts->out);
+  cmd->add_flag("--allow-errors", opts->allowErrors,
+                "Write what was read from an input with errors the reader recovered from (a "
+                "USE of an undefined name); the errors are printed and the exit status is 1");
   cmd->callback([opts, &exitCode] { exitCode = run(*opts); });
 }
 

@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 struct Opts {
   std::string in, xiteDir, x3domDir, viewer = "x_ite";
   OutputPath out;
-  bool html = false, json = false, vrm0 = false;
+  bool html = false, json = false, vrm0 = false, allowErrors = false;
 };
 
 nlohmann::json reportJson(const X3d4ExportReport& r) {
@@ -103,7 +103,8 @@ int run(const Opts& o) {
 
   parser::ReadResult r = readInput(o.in);
   parser::Diagnostics diags = r.diagnostics;
-  if (!r.ok()) {
+  const bool inputErrors = !r.ok();
+  if (inputErrors && (!o.allowErrors || r.scene.body.statements.empty())) {
     printDiagnostics(diags);
     std::cerr << o.in << ": error: not exported (" << r.diagnostics.errorCount() << " errors)\n";
     return r.scene.body.statements.empty() ? kExitUnreadable : kExitErrors;
@@ -136,7 +137,10 @@ int run(const Opts& o) {
     printDiagnostics(diags);
   }
   if (!report.ok) std::cerr << o.in << ": error: not exported\n";
-  return ok ? kExitOk : kExitErrors;
+  if (ok && inputErrors)
+    std::cerr << o.in << ": error: exported what was read despite " << r.diagnostics.errorCount()
+              << " errors (--allow-errors)\n";
+  return ok && !inputErrors ? kExitOk : kExitErrors;
 }
 
 void addExportCommand(CLI::App& app, int& exitCode) {
@@ -171,6 +175,9 @@ void addExportCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--x_ite", opts->xiteDir,
                   "X_ITE's dist folder (default: $HANIM_X_ITE_DIR, else the copy scripts/setup "
                   "installed)");
+  cmd->add_flag("--allow-errors", opts->allowErrors,
+                "Write what was read from an input with errors the reader recovered from (a "
+                "USE of an undefined name); the errors are printed and the exit status is 1");
   cmd->add_flag("--json", opts->json,
                 "Print what was changed (X3D) or written (glTF: joints, meshes, vertices, "
                 "animations, warnings), as JSON");

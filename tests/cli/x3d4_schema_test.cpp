@@ -361,8 +361,11 @@ TEST_CASE("export of every X3D and VRML file of the corpus validates against the
     fs::path out = tmp.path / (std::to_string(outs.size()) + "_" + in.filename().string() + ".x3d");
     auto r = exportTo(in, out);
     if (r.exitCode != 0 && r.err.find("not exported (") != std::string::npos) {
-      unreadable.push_back(in.string());  // errors in the file itself, reported by the reader
-      continue;
+      // Errors in the file itself, reported by the reader: what was read is written on request.
+      unreadable.push_back(in.string());
+      r = exportTo(in, out, " --allow-errors");
+      CHECK(r.exitCode == 1);
+      r.exitCode = fs::exists(out) ? 0 : 1;
     }
     INFO(in.string() << "\n" << r.err.substr(0, 1000));
     CHECK(r.exitCode == 0);
@@ -371,8 +374,9 @@ TEST_CASE("export of every X3D and VRML file of the corpus validates against the
     outs.push_back(out);
   }
   MESSAGE(outs.size() << " of " << inputs.size()
-                      << " files exported; with errors of their own: " << unreadable.size());
-  for (const std::string& f : unreadable) MESSAGE("not exported (input errors): " << f);
+                      << " files exported; with errors of their own (--allow-errors): "
+                      << unreadable.size());
+  for (const std::string& f : unreadable) MESSAGE("input errors, --allow-errors: " << f);
   CHECK(outs.size() >= 150);
   auto [ok, log] = validate(outs, tmp.path);
   std::vector<std::string> failed;
@@ -392,4 +396,39 @@ TEST_CASE("export of every X3D and VRML file of the corpus validates against the
   for (const std::string& f : failed) MESSAGE("fails the X3D 4.0 schema: " << f);
   INFO(log.substr(0, 6000));
   CHECK(failed.empty());
+}
+
+TEST_CASE("convert and export --allow-errors write what was read, print the errors, exit 1") {
+  TempDir tmp;
+  // Line 4, column 10: the USE attribute naming a DEF the file never gives.
+  const fs::path in = write(tmp.path / "use.x3d",
+                            "<X3D profile='Interchange' version='4.0'>\n"
+                            "<Scene>\n"
+                            "<Transform DEF='A'>\n"
+                            "  <Group USE='Missing'/>\n"
+                            "</Transform>\n"
+                            "<Shape><Box size='1 2 3'/></Shape>\n"
+                            "</Scene>\n"
+                            "</X3D>\n");
+  const std::string located = "use.x3d:4:10: error: USE of undefined name 'Missing'";
+  for (const std::string verb : {"convert", "export"}) {
+    CAPTURE(verb);
+    const fs::path out = tmp.path / (verb + ".x3d");
+    const std::string args =
+        verb == "convert" ? "convert " + shellQuote(in.string()) + " " + shellQuote(out.string())
+                          : "export " + shellQuote(in.string()) + " -o " + shellQuote(out.string());
+    auto refused = runHanim(args);
+    CHECK(refused.exitCode == 1);
+    CHECK(refused.err.find(located) != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+    auto r = runHanim(args + " --allow-errors");
+    INFO(r.err);
+    CHECK(r.exitCode == 1);
+    CHECK(r.err.find(located) != std::string::npos);
+    CHECK(r.err.find("--allow-errors") != std::string::npos);
+    const std::string text = slurp(out);
+    CHECK(text.find("<Transform DEF='A'>") != std::string::npos);
+    CHECK(text.find("<Box size='1 2 3'/>") != std::string::npos);
+    CHECK(text.find("USE='Missing'") != std::string::npos);
+  }
 }
