@@ -1,5 +1,6 @@
 // humanoidContentForX3d4: the nodes X3D 4.0 allows in a humanoid's `viewpoints` and `skeleton`
 // (see detail/x3d4_export_steps.h).
+#include <cctype>
 #include <unordered_set>
 
 #include "hanim/detail/x3d4_export_steps.h"

@@ -236,7 +236,10 @@ TEST_CASE("export: CADLayer.visible in its X3D 3 list form becomes one flag, the
           "<MetadataBoolean name='visible' value='true true false' containerField='metadata'/>") !=
       std::string::npos);
   CHECK(text.find("<CADLayer name='one' visible='false'/>") != std::string::npos);
-  CHECK(count(r.err, "field-retyped") + count(r.err, "MFBool in this file") >= 2);
+  // Located at the field: line 6, column 3 of kCadLayer; line 13, column 23.
+  CHECK(r.err.find("layer.x3dv:6:3: warning: CADLayer.visible is MFBool in this file and SFBool "
+                   "in X3D 4.0: written as one value, the 3 values kept") != std::string::npos);
+  CHECK(r.err.find("layer.x3dv:13:23: warning: CADLayer.visible is MFBool") != std::string::npos);
   if (!haveXmllint()) return;
   auto [ok, log] = validate({out}, tmp.path);
   INFO(log);
