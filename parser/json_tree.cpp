@@ -43,39 +43,44 @@ using Json = nlohmann::json;
 
 class Builder : public nlohmann::json_sax<Json> {
  public:
-  Builder(std::string_view text, const std::size_t* taken, int maxDepth, JsonDocument& doc)
-      : text_(text), taken_(taken), maxDepth_(maxDepth), doc_(doc) {
+  Builder(std::string_view text, const std::size_t* taken, int maxDepth, std::size_t maxValues,
+          JsonDocument& doc)
+      : text_(text), taken_(taken), maxDepth_(maxDepth), maxValues_(maxValues), doc_(doc) {
     if (text.starts_with("\xEF\xBB\xBF")) last_ = 3;
   }
 
-  bool null() override { return scalar(JsonValue::Kind::Null); }
+  bool null() override { return budget() && scalar(JsonValue::Kind::Null); }
   bool boolean(bool v) override {
+    if (!budget()) return false;
     add(JsonValue::Kind::Bool)->boolean = v;
     return true;
   }
   // "-0" is an integer to nlohmann_json, which drops its sign; the text keeps it.
   bool number_integer(number_integer_t v) override {
-    return number(static_cast<double>(v), v == 0);
+    return budget() && number(static_cast<double>(v), v == 0);
   }
   bool number_unsigned(number_unsigned_t v) override {
-    return number(static_cast<double>(v), v == 0);
+    return budget() && number(static_cast<double>(v), v == 0);
   }
   bool number_float(number_float_t v, const string_t& text) override {
+    if (!budget()) return false;
     number(v, false);
     if (v == 0 && text.find_first_of("123456789") < text.find_first_of("eE"))
       underflows_.push_back({text, numberStart_});  // "1e-400": read as 0, and said so
     return true;
   }
   bool string(string_t& v) override {
+    if (!budget()) return false;
     add(JsonValue::Kind::String)->string = std::move(v);
     return true;
   }
   bool binary(binary_t&) override { return scalar(JsonValue::Kind::Null); }
-  bool start_object(std::size_t) override { return open(JsonValue::Kind::Object); }
-  bool start_array(std::size_t) override { return open(JsonValue::Kind::Array); }
+  bool start_object(std::size_t) override { return budget() && open(JsonValue::Kind::Object); }
+  bool start_array(std::size_t) override { return budget() && open(JsonValue::Kind::Array); }
   bool end_object() override { return close(); }
   bool end_array() override { return close(); }
   bool key(string_t& k) override {
+    if (!budget()) return false;
     const std::size_t start = tokenStart();
     JsonValue& obj = *stack_.back();
     obj.items.emplace_back();
@@ -91,7 +96,8 @@ class Builder : public nlohmann::json_sax<Json> {
   }
 
   bool tooDeep() const { return tooDeep_; }
-  std::size_t tooDeepAt() const { return tooDeepAt_; }
+  bool tooMany() const { return tooMany_; }
+  std::size_t limitAt() const { return limitAt_; }
   const std::string& error() const { return error_; }
   struct Underflow {
     std::string text;
@@ -110,6 +116,14 @@ class Builder : public nlohmann::json_sax<Json> {
       ++i;
     last_ = *taken_;
     return i;
+  }
+
+  // Values and keys are limited like the classic encoding's tokens: each costs a JsonValue.
+  bool budget() {
+    if (++values_ <= maxValues_) return true;
+    tooMany_ = true;
+    limitAt_ = tokenStart();
+    return false;
   }
 
   // The next value: the root, an array element or the value of the key just read.
@@ -159,7 +173,7 @@ class Builder : public nlohmann::json_sax<Json> {
   bool open(JsonValue::Kind kind) {
     if (static_cast<int>(stack_.size()) >= maxDepth_) {
       tooDeep_ = true;
-      tooDeepAt_ = tokenStart();
+      limitAt_ = tokenStart();
       return false;
     }
     JsonValue* j = add(kind);
@@ -175,11 +189,13 @@ class Builder : public nlohmann::json_sax<Json> {
   std::string_view text_;
   const std::size_t* taken_;
   int maxDepth_;
+  std::size_t maxValues_, values_ = 0;
+  bool tooMany_ = false;
   JsonDocument& doc_;
   std::vector<JsonValue*> stack_;
   std::size_t last_ = 0;
   bool tooDeep_ = false;
-  std::size_t tooDeepAt_ = 0;
+  std::size_t limitAt_ = 0;
   std::string error_;
   std::size_t errorAt_ = 0;
   std::vector<Underflow> underflows_;
@@ -208,12 +224,12 @@ SourceLoc JsonDocument::at(std::size_t offset) const {
 }
 
 bool parseJsonDocument(std::string_view text, const std::string& file, int maxDepth,
-                       Diagnostics& diagnostics, JsonDocument& doc) {
+                       std::size_t maxValues, Diagnostics& diagnostics, JsonDocument& doc) {
   doc.lineStarts.assign(1, 0);
   for (std::size_t i = 0; i < text.size(); ++i)
     if (text[i] == '\n') doc.lineStarts.push_back(i + 1);
   std::size_t taken = 0;
-  Builder b(text, &taken, maxDepth, doc);
+  Builder b(text, &taken, maxDepth, maxValues, doc);
   const char* base = text.data();
   CountingIterator first(base, base, &taken), last(base + text.size(), base, &taken);
   const bool ok =
@@ -222,8 +238,12 @@ bool parseJsonDocument(std::string_view text, const std::string& file, int maxDe
     diagnostics.warning("number-underflow", file, doc.at(u.offset),
                         "'" + u.text + "' is too close to zero for a double; read as 0");
   if (ok) return true;
-  if (b.tooDeep()) {
-    diagnostics.error("too-deep", file, doc.at(b.tooDeepAt()),
+  if (b.tooMany()) {
+    diagnostics.error("too-many-tokens", file, doc.at(b.limitAt()),
+                      "more than " + std::to_string(maxValues) +
+                          " JSON values and keys (ReadLimits::maxTokens); reading stopped");
+  } else if (b.tooDeep()) {
+    diagnostics.error("too-deep", file, doc.at(b.limitAt()),
                       "JSON arrays and objects nested deeper than " + std::to_string(maxDepth) +
                           " levels (from ReadLimits::maxNestingDepth)");
   } else {

@@ -14,7 +14,7 @@ namespace hanim::parser {
 // Limits that stop hostile input with a clear error.
 struct ReadLimits {
   std::size_t maxFileBytes = std::size_t{1} << 30;         // after decompression
-  std::size_t maxTokens = std::size_t{200} * 1000 * 1000;  // classic encoding
+  std::size_t maxTokens = std::size_t{200} * 1000 * 1000;  // classic; JSON values and keys
   // Node / element nesting. The classic reader recurses per level (about 10 KB of stack under
   // ASan, so 1000 levels overflowed it); libxml2 stops XML at 256 levels anyway.
   int maxNestingDepth = 256;

@@ -29,7 +29,9 @@ ReadResult readJson(std::string_view text, const std::string& name, const ReadOp
     // A node level takes three JSON levels ({"-children": [{"Type": {...}}]}); the XML reader
     // then applies maxNestingDepth to the nodes themselves.
     const int maxDepth = 3 * options.limits.maxNestingDepth + 8;
-    if (!detail::parseJsonDocument(text, name, maxDepth, result.diagnostics, doc)) return result;
+    if (!detail::parseJsonDocument(text, name, maxDepth, options.limits.maxTokens,
+                                   result.diagnostics, doc))
+      return result;
     if (!detail::jsonToXmlTree(doc, name, result.diagnostics, tree, locations)) return result;
   }
   detail::XmlReader reader(text, name, options, result, &locations);

@@ -38,9 +38,10 @@ struct JsonDocument {
   SourceLoc at(std::size_t offset) const;  // line and column (bytes, from 1)
 };
 
-// Parses strict JSON (no comments). Syntax errors, and nesting deeper than `maxDepth` arrays and
-// objects, give one located error in `diagnostics` and false.
+// Parses strict JSON (no comments). Syntax errors, nesting deeper than `maxDepth` arrays and
+// objects, and more than `maxValues` values and keys give one located error in `diagnostics`
+// and false. Memory: about 150 bytes per value and key, 8 per number in an array of numbers.
 bool parseJsonDocument(std::string_view text, const std::string& file, int maxDepth,
-                       Diagnostics& diagnostics, JsonDocument& doc);
+                       std::size_t maxValues, Diagnostics& diagnostics, JsonDocument& doc);
 
 }  // namespace hanim::parser::detail

@@ -425,3 +425,20 @@ TEST_CASE("X3D JSON: a number too large is an error, one too close to zero a war
   ReadResult o = readText(doc(R"({ "Transform": { "@translation": [0, 1e400, 0] } })"));
   expectAt(o, "json-syntax", 4, 42);
 }
+
+TEST_CASE("X3D JSON: more values than ReadLimits::maxTokens stop the read with a located error") {
+  ReadOptions o;
+  o.limits.maxTokens = 20;
+  // Values and keys, counted from the start: {, "X3D", {, "@profile", "Full", "Scene", {,
+  // "-children", [ (9), then 3 per {"Group": {}} object ({, "Group", {): the 21st is the fourth
+  // object's inner {, 10 bytes after the object's own.
+  std::string kids;
+  for (int i = 0; i < 5; ++i) kids += std::string(i ? ", " : "") + "{\"Group\": {}}";
+  const std::string text =
+      "{\"X3D\": {\"@profile\": \"Full\", \"Scene\": {\"-children\": [" + kids + "]}}}";
+  ReadResult r = readSceneFromMemory(text, "t.x3dj", o);
+  const std::size_t fourth = text.find(
+      "{\"Group\"",
+      text.find("{\"Group\"", text.find("{\"Group\"", text.find("{\"Group\"") + 1) + 1) + 1);
+  expectAt(r, "too-many-tokens", 1, static_cast<unsigned>(fourth + 10 + 1));
+}
