@@ -1,5 +1,6 @@
 #include "ik/fixed_points.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -28,43 +29,70 @@ std::optional<Effector> firstOf(const Humanoid& h, std::initializer_list<std::st
   return std::nullopt;
 }
 
+// Flexes joint j by `angle`: about its limit frame's X (F) axis, kept in range, when it has
+// limits (locked axes must keep their angles); about the figure's left axis otherwise.
+void flex(const Humanoid& h, const Pose& at, const BodyFrame& body, int j, double angle, Pose& p) {
+  const Joint& joint = h.joints[j];
+  bool constrained = false;
+  for (int axis = 0; axis < 3; ++axis)
+    constrained |= axisLimit(joint, axis).kind != AxisLimit::Free;
+  if (!constrained) {
+    const Vec3 axis = jointLocalAxis(h, at, j, body.left);
+    p.rotation[j] = (p.rotation[j] * Quat(Eigen::AngleAxisd(angle, axis))).normalized();
+    return;
+  }
+  const AxisLimit f = axisLimit(joint, 0);
+  if (f.kind == AxisLimit::Locked) return;
+  Vec3 e = eulerAngles(joint.limitOrientation, p.rotation[j]);
+  e.x() = std::clamp(e.x() + angle, f.lower, f.upper);
+  p.rotation[j] = eulerRotation(joint.limitOrientation, e);
+}
+
 // The solver's start: hips and knees a little flexed. Legs straight at rest (common in glTF
 // avatars) are singular for lowering the root: the knee's motion has no component along the
 // leg there, so a solver started from them may not find the bend at all.
 Pose bentLegs(const Humanoid& h, const Pose& pose, const BodyFrame& body) {
   Pose p = pose;
   for (auto [name, angle] : {std::pair{"l_hip", -0.15}, std::pair{"r_hip", -0.15},
-                             std::pair{"l_knee", 0.3}, std::pair{"r_knee", 0.3}}) {
-    const int j = resolveJoint(h, name);
-    if (j < 0) continue;
-    const Vec3 axis = jointLocalAxis(h, pose, j, body.left);
-    p.rotation[j] = (p.rotation[j] * Quat(Eigen::AngleAxisd(angle, axis))).normalized();
-  }
+                             std::pair{"l_knee", 0.3}, std::pair{"r_knee", 0.3}})
+    if (const int j = resolveJoint(h, name); j >= 0) flex(h, pose, body, j, angle, p);
   return p;
 }
 
 }  // namespace
 
-Vec3 seatForLegs(const Humanoid& h, const Pose& pose) {
-  Vec3 hip = Vec3::Zero(), knee = Vec3::Zero(), ankle = Vec3::Zero();
-  double thigh = 0, shin = 0;
+SeatedLegs seatForLegs(const Humanoid& h, const Pose& pose) {
+  SeatedLegs out;
   int root = -1;
   for (int j = 0; j < h.jointCount() && root < 0; ++j)
     if (h.parents[j] < 0) root = j;
-  for (const char* side : {"l_", "r_"}) {
+  if (root < 0) return out;
+  const BodyFrame body = bodyFrame(h, pose);
+  Vec3 standing[2], seated[2];
+  for (int side = 0; side < 2; ++side) {
     const auto at = [&](const char* name) -> std::optional<Vec3> {
-      const int j = resolveJoint(h, std::string(side) + name);
+      const int j = resolveJoint(h, std::string(side == 0 ? "l_" : "r_") + name);
       if (j < 0) return std::nullopt;
       return effectorPosition(h, pose, jointCentre(h, j));
     };
-    const auto a = at("hip"), b = at("knee"), c = at("talocrural");
-    if (!a || !b || !c || root < 0) return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
-    hip += 0.5 * *a, knee += 0.5 * *b, ankle += 0.5 * *c;
-    thigh += 0.5 * (*a - *b).norm(), shin += 0.5 * (*b - *c).norm();
+    const auto hip = at("hip"), knee = at("knee"), ankle = at("talocrural");
+    if (!hip || !knee || !ankle) return SeatedLegs{};
+    out.hipJoints[side] = resolveJoint(h, side == 0 ? "l_hip" : "r_hip");
+    const double thigh = (*hip - *knee).norm(), shin = (*knee - *ankle).norm();
+    standing[side] = *hip;
+    // The hip keeps its sideways place; the thigh then spans what is left forward of the knee.
+    const double sideways = (*hip - *ankle).dot(body.left);
+    const double ahead = std::sqrt(std::max(0.0, thigh * thigh - sideways * sideways));
+    seated[side] =
+        *ankle + (shin + 0.1 * thigh) * body.up - ahead * body.forward + sideways * body.left;
   }
-  const BodyFrame body = bodyFrame(h, pose);
-  const Vec3 seatedHip = ankle + (shin + 0.1 * thigh) * body.up - thigh * body.forward;
-  return seatedHip + (effectorPosition(h, pose, jointCentre(h, root)) - hip);
+  // The pelvis is rigid: the hips keep their standing offset about the seated midpoint.
+  const Vec3 hipMid = 0.5 * (standing[0] + standing[1]);
+  const Vec3 seatedMid = 0.5 * (seated[0] + seated[1]);
+  for (int side = 0; side < 2; ++side) out.hips[side] = seatedMid + (standing[side] - hipMid);
+  out.root = seatedMid + (effectorPosition(h, pose, jointCentre(h, root)) - hipMid);
+  out.ok = true;
+  return out;
 }
 
 SeatResult seatHumanoid(const Humanoid& h, Pose& pose, const SeatOptions& options) {
@@ -87,11 +115,18 @@ SeatResult seatHumanoid(const Humanoid& h, Pose& pose, const SeatOptions& option
     if (e) tasks.push_back(fixedPointTask(h, pose, *e, 1));
   const Effector rootCentre = jointCentre(h, root);
   const BodyFrame body = bodyFrame(h, pose);
-  Vec3 seat = effectorPosition(h, pose, rootCentre) - options.back * body.forward;
-  seat.y() = options.seatHeight;
-  if (std::isnan(options.seatHeight)) seat = seatForLegs(h, pose);
-  if (!seat.allFinite()) return result;
-  tasks.push_back(positionTask(rootCentre, seat, 1));
+  if (std::isnan(options.seatHeight)) {
+    // Both hips onto the seat (the root's offset from the hips differs between figures, and
+    // the pelvis may tilt), then the root task below holds where the root ended up.
+    const SeatedLegs legs = seatForLegs(h, pose);
+    if (!legs.ok) return result;
+    for (int side = 0; side < 2; ++side)
+      tasks.push_back(positionTask(jointCentre(h, legs.hipJoints[side]), legs.hips[side], 1));
+  } else {
+    Vec3 seat = effectorPosition(h, pose, rootCentre) - options.back * body.forward;
+    seat.y() = options.seatHeight;
+    tasks.push_back(positionTask(rootCentre, seat, 1));
+  }
   const Pose start = pose;
 
   IkData data = makeIkData(model);
@@ -99,9 +134,12 @@ SeatResult seatHumanoid(const Humanoid& h, Pose& pose, const SeatOptions& option
   result.lower = solve(model, tasks, data, options.solve);
   if (result.lower.status == IkStatus::InvalidInput) return result;
 
-  // Stage 2: hold what stage 1 achieved (the root where it is now, the knees too), then hands.
+  // Stage 2: hold what stage 1 achieved (root, hips and knees where they are now), then hands.
+  if (std::isnan(options.seatHeight)) tasks.pop_back();
   tasks.back() = fixedPointTask(h, data.pose, rootCentre, 1);
   for (const auto& k : {lKnee, rKnee}) tasks.push_back(fixedPointTask(h, data.pose, *k, 1));
+  for (const char* hip : {"l_hip", "r_hip"})
+    if (const auto e = findEffector(h, hip)) tasks.push_back(fixedPointTask(h, data.pose, *e, 1));
   const Vec3 up = body.up;
   tasks.push_back(
       positionTask(*lHand, effectorPosition(h, data.pose, *lKnee) + options.handAboveKnee * up, 2));

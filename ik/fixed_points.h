@@ -39,11 +39,17 @@ struct SeatResult {
   }
 };
 
-// Where the root joint centre of the figure standing in `pose` goes when it sits on a chair as
-// high as its knees: shins vertical above the ankles, thighs horizontal to the hips (a tenth
-// of a thigh higher there), the root where it was relative to the hips. Needs hips, knees and
-// ankles (NaN otherwise); any size, facing any way (bodyFrame).
-Vec3 seatForLegs(const Humanoid& h, const Pose& pose);
+// Where the hips of the figure standing in `pose` go when it sits on a chair as high as its
+// knees: shins vertical above the ankles, thighs horizontal to the hips (a tenth of a thigh
+// higher there); and the root, where it was relative to the hips. Needs hips, knees and ankles
+// (ok false otherwise); any size, facing any way (bodyFrame).
+struct SeatedLegs {
+  bool ok = false;
+  int hipJoints[2] = {-1, -1};  // left, right
+  Vec3 hips[2] = {Vec3::Zero(), Vec3::Zero()};
+  Vec3 root = Vec3::Zero();
+};
+SeatedLegs seatForLegs(const Humanoid& h, const Pose& pose);
 
 // Seats the humanoid in `pose` (whole body plus root translation and rotation move). Feet are
 // the ankle (talocrural) and heel/midfoot (tarsometatarsal_2 / TALON, else the subtalar or

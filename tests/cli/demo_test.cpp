@@ -124,13 +124,16 @@ void checkDemoPromises(const DemoRun& r) {
   CHECK(frameDrift < 0.0005);  // IK holds them at every frame...
   CHECK(drift < 0.005);        // ...and interpolating between frames keeps them close
 
-  // Seated: the thighs within 15° of horizontal, the root well below its standing height.
+  // Seated: the thighs within 15° of horizontal, the shins within 15° of vertical, the root
+  // well below its standing height.
   const Pose seated = at(phase["sit"].second);
-  for (auto [hip, knee] : {std::pair{"l_hip", "l_knee"}, std::pair{"r_hip", "r_knee"}}) {
-    const Vec3 thigh = ik::effectorPosition(h, seated, effector(h, {knee})) -
-                       ik::effectorPosition(h, seated, effector(h, {hip}));
-    CAPTURE(std::string(hip));
-    CHECK(degreesFromHorizontal(thigh) < 15);
+  for (const char* side : {"l_", "r_"}) {
+    const auto at = [&](const char* joint) {
+      return ik::effectorPosition(h, seated, effector(h, {(std::string(side) + joint).c_str()}));
+    };
+    CAPTURE(std::string(side));
+    CHECK(degreesFromHorizontal(at("knee") - at("hip")) < 15);
+    CHECK(degreesFromHorizontal(at("knee") - at("talocrural")) > 75);
   }
   const double standing = ik::effectorPosition(h, rest, root).y();
   const double floor = ik::effectorPosition(h, rest, feet[2]).y();
