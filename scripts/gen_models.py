@@ -140,9 +140,11 @@ def course_skeleton(table):
         sk.add("POIGNET " + fr, c(side + "_radiocarpal"), co, side + "_carpal", lo, hi)
     for side, fr, sign in (("l", "G.", 1), ("r", "D.", -1)):
         lo, hi = lim((-120, 30), None, (-30, 45) if sign > 0 else (-45, 30))
-        ha = sk.add("HANCHE " + fr, c(side + "_hip"), root, side + "_thigh", lo, hi)
+        # HANCHE and CUISSE share the hip centre: the thigh bone is CUISSE's segment, and
+        # HANCHE has none (no second standard thigh segment exists to name it).
+        ha = sk.add("HANCHE " + fr, c(side + "_hip"), root, None, lo, hi)
         lo, hi = lim(None, (-45, 45), None)
-        cu = sk.add("CUISSE " + fr, c(side + "_hip"), ha, side + "_thigh_twist", lo, hi)
+        cu = sk.add("CUISSE " + fr, c(side + "_hip"), ha, side + "_thigh", lo, hi)
         lo, hi = lim((0, 150), None, None)
         ge = sk.add("GENOU " + fr, c(side + "_knee"), cu, side + "_calf", lo, hi)
         lo, hi = lim((-45, 30), None, None)
@@ -199,7 +201,7 @@ def x3d_joint(sk, i, depth, out, skin=None):
         attrs += " containerField='skeleton'"
     out.append("%s<HAnimJoint %s>\n" % (ind, attrs))
     seg = j["segment"]
-    if skin is None:
+    if skin is None and seg is not None:
         out.append("%s  <HAnimSegment DEF='%s' name='%s'>\n" % (ind, safe_def(seg) + "_seg", seg))
         out.append(x3d_shape(sk, i, ind + "    "))
         out.append("%s  </HAnimSegment>\n" % ind)
@@ -209,9 +211,12 @@ def x3d_joint(sk, i, depth, out, skin=None):
 
 
 def write_x3d(path, sk, title, loa, skin_mesh=None, name=None):
-    # X3D XML names are NMTOKENs (no spaces): "POIGNET G." is written "POIGNET_G.".
+    # X3D XML names are NMTOKENs (no spaces): "POIGNET G." is written "POIGNET_G.". A version 2.0
+    # humanoid names its root humanoid_root (HumanoidRoot is the 1.1 name).
     for j in sk.joints:
         j["name"] = j["name"].replace(" ", "_")
+        if j["name"] == "HumanoidRoot":
+            j["name"] = "humanoid_root"
     out = ["<?xml version='1.0' encoding='UTF-8'?>\n",
            "<!DOCTYPE X3D PUBLIC 'ISO//Web3D//DTD X3D 4.0//EN' 'https://www.web3d.org/specifications/x3d-4.0.dtd'>\n",
            "<X3D profile='Immersive' version='4.0' xmlns:xsd='http://www.w3.org/2001/XMLSchema-instance' "
@@ -243,7 +248,8 @@ def write_x3d(path, sk, title, loa, skin_mesh=None, name=None):
         out.append("      <HAnimJoint USE='%s' containerField='joints'/>\n" % j["def"])
     if skin_mesh is None:
         for j in sk.joints:
-            out.append("      <HAnimSegment USE='%s' containerField='segments'/>\n" % (safe_def(j["segment"]) + "_seg"))
+            if j["segment"] is not None:
+                out.append("      <HAnimSegment USE='%s' containerField='segments'/>\n" % (safe_def(j["segment"]) + "_seg"))
     out.append("    </HAnimHumanoid>\n  </Scene>\n</X3D>\n")
     with open(path, "w") as f:
         f.write("".join(out))
@@ -360,10 +366,11 @@ def vrml_joint(sk, i, depth, out):
         out.append("%s  llimit [ %s ]\n%s  ulimit [ %s ]\n" % (ind, fmt(j["llimit"]), ind, fmt(j["ulimit"])))
     out.append("%s  children [\n" % ind)
     seg = j["segment"]
-    out.append('%s    DEF %s Segment {\n%s      name "%s"\n%s      children [\n' % (
-        ind, safe_def(seg) + "_seg", ind, seg, ind))
-    out.append(vrml_shape(sk, i, ind + "        "))
-    out.append("%s      ]\n%s    }\n" % (ind, ind))
+    if seg is not None:
+        out.append('%s    DEF %s Segment {\n%s      name "%s"\n%s      children [\n' % (
+            ind, safe_def(seg) + "_seg", ind, seg, ind))
+        out.append(vrml_shape(sk, i, ind + "        "))
+        out.append("%s      ]\n%s    }\n" % (ind, ind))
     for k in sk.children(i):
         vrml_joint(sk, k, depth + 2, out)
     out.append("%s  ]\n%s}\n" % (ind, ind))
@@ -381,7 +388,8 @@ def write_vrml(path, sk, title):
     out.append("  ]\n  joints [ %s ]\n" % " ".join("USE " + j["def"] for j in sk.joints))
     segs = []
     for j in sk.joints:
-        segs.append("USE " + safe_def(j["segment"]) + "_seg")
+        if j["segment"] is not None:
+            segs.append("USE " + safe_def(j["segment"]) + "_seg")
     out.append("  segments [ %s ]\n}\n" % " ".join(segs))
     with open(path, "w") as f:
         f.write("".join(out))
@@ -442,7 +450,8 @@ def main():
     course = course_skeleton(table)
     write_vrml(os.path.join(OUT, "course_skeleton.wrl"), course, "The course example skeleton (H-Anim 1.1)")
     course = course_skeleton(table)
-    write_x3d(os.path.join(OUT, "course_skeleton.x3d"), course, "The course example skeleton (HAnim 2.0)", 1)
+    # 24 joints, none of them skullbase, sacroiliac or a toe: the content is LOA 0, and says so.
+    write_x3d(os.path.join(OUT, "course_skeleton.x3d"), course, "The course example skeleton (HAnim 2.0)", 0)
     loa1 = standard_skeleton(table, 1)
     write_x3d(os.path.join(OUT, "loa1_humanoid.x3d"), loa1, "LOA 1 humanoid with segment geometry", 1)
     loa2 = standard_skeleton(table, 2)

@@ -167,16 +167,24 @@ TEST_CASE("fk: world space applies the Korean character's 0.0225 scale, humanoid
   CHECK((*sh)["matrix"][0][0].get<double>() == doctest::Approx(1));
 }
 
-TEST_CASE("check: exit codes, --strict and --json") {
-  // Our models: no errors (warnings allowed).
+TEST_CASE("check: exit codes, --strict, --verbose and --json") {
+  // Our models: no warnings at all, so --strict passes too; the text report is the summary.
   for (const char* m : {"course_skeleton.wrl", "course_skeleton.x3d", "loa1_humanoid.x3d",
                         "loa2_humanoid.x3d", "skinned_humanoid.x3d"}) {
-    auto r = runHanim("check " + shellQuote(model(m)));
+    auto r = runHanim("check --strict " + shellQuote(model(m)));
     CHECK_MESSAGE(r.exitCode == 0, m << "\n" << r.out);
+    CHECK_MESSAGE(r.out.find("0 errors, 0 warnings") != std::string::npos, m << "\n" << r.out);
+    CHECK_MESSAGE(r.out.find(": note: ") == std::string::npos, m << "\n" << r.out);
   }
   CHECK(runHanim("check /no/such/file.x3d").exitCode == 2);
-  auto strict = runHanim("check --strict " + shellQuote(model("course_skeleton.x3d")));
-  CHECK(strict.exitCode == 1);  // its warnings (CUISSE, HumanoidRoot in 2.0, ...) become errors
+  // The course names read as standard ones are notes: counted, and listed with --verbose.
+  const std::string course = shellQuote(model("course_skeleton.x3d"));
+  auto brief = runHanim("check " + course);
+  CHECK(brief.out.find("23 notes (--verbose lists them)") != std::string::npos);
+  auto verbose = runHanim("check --verbose " + course);
+  CHECK(verbose.out.find("note: joint name 'POIGNET_D.' is a course name (read as r_radiocarpal)") !=
+        std::string::npos);
+  CHECK(verbose.out.find("notes (--verbose") == std::string::npos);
   auto j = runHanim("check --json " + shellQuote(model("loa1_humanoid.x3d")));
   REQUIRE(j.exitCode == 0);
   auto doc = nlohmann::json::parse(j.out);
@@ -205,7 +213,7 @@ TEST_CASE("info: shows each humanoid's joint tree, LOA and counts, in text and J
   auto t = runHanim("info " + shellQuote(model("course_skeleton.x3d")));
   REQUIRE(t.exitCode == 0);
   CHECK(t.out.find("humanoid '") != std::string::npos);
-  CHECK(t.out.find("LOA declared 1, actual 0") != std::string::npos);  // no sacroiliac
+  CHECK(t.out.find("LOA declared 0, actual 0") != std::string::npos);  // no sacroiliac
   // COUDE_D. maps to r_elbow, hangs below EPAULE_D. (deeper indentation), flexes and twists.
   const auto shoulder = t.out.find("EPAULE_D. = r_shoulder");
   const auto elbow = t.out.find("COUDE_D. = r_elbow  [DOF XY");

@@ -41,18 +41,18 @@ TEST_CASE("every verb answers --help with exit 0") {
 }
 
 TEST_CASE("hanim info --json counts node definitions, PROTO instances under the PROTO's name") {
-  // The course skeleton: 24 joints written as instances of PROTO Joint, each with one Segment;
-  // the joints/segments lists are USEs and do not count.
+  // The course skeleton: 24 joints written as instances of PROTO Joint, all but HANCHE G./D.
+  // with one Segment; the joints/segments lists are USEs and do not count.
   auto r = runHanim("info --json " + shellQuote(model("course_skeleton.wrl")));
   REQUIRE_MESSAGE(r.exitCode == 0, r.err);
   auto j = nlohmann::json::parse(r.out);
   CHECK(j["encoding"] == "VRML97");
   CHECK(j["node_counts"]["Joint"] == 24);
-  CHECK(j["node_counts"]["Segment"] == 24);
+  CHECK(j["node_counts"]["Segment"] == 22);
   CHECK(j["node_counts"]["Humanoid"] == 1);
   // Nodes inside PROTO bodies are not counted: the Joint PROTO's body is one Transform, and the
-  // scene's own Transforms are the 24 segment geometry holders.
-  CHECK(j["node_counts"]["Transform"] == 24);
+  // scene's own Transforms are the 22 segment geometry holders.
+  CHECK(j["node_counts"]["Transform"] == 22);
   CHECK(j["protos"] == 3);
   CHECK(j["routes"] == 0);
 }

@@ -58,8 +58,9 @@ TEST_SUITE("hanim") {
       int joints, segments, nonStandard;
     };
     constexpr Model kModels[] = {
-        {"models/course_skeleton.wrl", 24, 24, 2},  // CUISSE G./D. have no standard joint
-        {"models/course_skeleton.x3d", 24, 24, 2}, {"models/loa1_humanoid.x3d", 18, 18, 0},
+        // CUISSE G./D. have no standard joint; HANCHE G./D. no segment (CUISSE holds the thigh).
+        {"models/course_skeleton.wrl", 24, 22, 2},
+        {"models/course_skeleton.x3d", 24, 22, 2}, {"models/loa1_humanoid.x3d", 18, 18, 0},
         {"models/loa2_humanoid.x3d", 71, 71, 0},   {"models/skinned_humanoid.x3d", 18, 0, 0},
     };
     for (const Model& m : kModels) {

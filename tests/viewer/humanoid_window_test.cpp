@@ -212,8 +212,8 @@ TEST_CASE(kPlayCase) {
       << "select POIGNET_G.\nfeet off\ndrag " << wristTarget.x() << ' ' << wristTarget.y() << ' '
       << wristTarget.z() << "\nsave " << poseDragged << "\n";
     // The root 10 cm down with the feet held: the legs must bend.
-    const Vec3 rootStart = jointAt(h, atOne, "HumanoidRoot");  // the wrist drag does not move it
-    s << "select HumanoidRoot\nfeet on\ndrag " << rootStart.x() << ' ' << rootStart.y() - 0.1 << ' '
+    const Vec3 rootStart = jointAt(h, atOne, "humanoid_root");  // the wrist drag does not move it
+    s << "select humanoid_root\nfeet on\ndrag " << rootStart.x() << ' ' << rootStart.y() - 0.1 << ' '
       << rootStart.z() << "\nsave " << poseCrouched << "\n"
       << "time 0\nkey\nsave " << key0 << "\n"
       << "select COUDE_G.\nset x -45\ntime 2\nkey\nsave " << key1 << "\n"
@@ -246,8 +246,8 @@ TEST_CASE(kPlayCase) {
 
   // The root dragged down with the feet fixed: the root went down, the ankles stayed.
   const Pose crouched = readPose(h, poseCrouched);
-  const Vec3 rootBefore = jointAt(h, dragged, "HumanoidRoot");
-  const Vec3 rootAfter = jointAt(h, crouched, "HumanoidRoot");
+  const Vec3 rootBefore = jointAt(h, dragged, "humanoid_root");
+  const Vec3 rootAfter = jointAt(h, crouched, "humanoid_root");
   CHECK(rootAfter.y() == doctest::Approx(rootBefore.y() - 0.1).epsilon(0.01));
   for (const char* ankle : {"CHEVILLE_G.", "CHEVILLE_D."}) {
     CAPTURE(ankle);
