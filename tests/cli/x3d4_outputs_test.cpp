@@ -15,6 +15,7 @@
 
 #include "tests/support/paths.h"
 #include "tests/support/run_command.h"
+#include "tests/support/xmllint.h"
 
 using hanim::test::runHanim;
 using hanim::test::shellQuote;
@@ -22,53 +23,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("hanim_x3d4_out_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
+using hanim::test::countOf;
+using hanim::test::haveXmllint;
+using hanim::test::slurp;
+using hanim::test::validateX3d4;
+
+struct TempDir : hanim::test::ScratchDir {
+  TempDir() : ScratchDir("hanim_x3d4_out") {}
 };
-
-fs::path schema() { return hanim::test::sharedDir() / "reference" / "x3d-schema" / "x3d-4.0.xsd"; }
-
-bool haveXmllint() {
-  return std::system("command -v xmllint >/dev/null 2>&1") == 0 && fs::exists(schema());
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// xmllint's verdict on each file (one run), and everything it said.
-std::pair<std::map<std::string, bool>, std::string> validate(const std::vector<fs::path>& files,
-                                                             const fs::path& dir) {
-  std::map<std::string, bool> ok;
-  fs::path log = dir / "xmllint.log";
-  std::string cmd = "xmllint --noout --nonet --schema " + shellQuote(schema().string());
-  for (const fs::path& f : files) cmd += " " + shellQuote(f.string());
-  cmd += " >" + shellQuote(log.string()) + " 2>&1";
-  (void)std::system(cmd.c_str());
-  std::string all = slurp(log);
-  std::stringstream in(all);
-  for (std::string line; std::getline(in, line);) {
-    for (const fs::path& f : files) {
-      if (line == f.string() + " validates") ok[f.string()] = true;
-      if (line == f.string() + " fails to validate") ok[f.string()] = false;
-    }
-  }
-  return {ok, all};
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
 
 std::string model(const std::string& name) {
   return (hanim::test::sourceDir() / "models" / name).string();
@@ -117,8 +79,8 @@ TEST_CASE("animate edit and import-bvh write X3D 4 the X3D 4.0 schema accepts") 
     std::string text = slurp(out);
     CHECK(text.find("version='4.0'") != std::string::npos);
     // Every joint listed once in `joints` (X_ITE drives skin and motions from that list only).
-    CHECK(count(text, "containerField='joints'/>") == static_cast<std::size_t>(job.joints));
-    CHECK(count(text, "<HAnimJoint DEF=") == static_cast<std::size_t>(job.joints));
+    CHECK(countOf(text, "containerField='joints'/>") == static_cast<std::size_t>(job.joints));
+    CHECK(countOf(text, "<HAnimJoint DEF=") == static_cast<std::size_t>(job.joints));
     CHECK(text.find("<component name='HAnim'") != std::string::npos);
     // HAnim 2.0 is the only version X3D 4 allows, and its default: not written.
     CHECK(text.find("<HAnimHumanoid DEF='JoeHuman' version=") == std::string::npos);
@@ -137,7 +99,7 @@ TEST_CASE("animate edit and import-bvh write X3D 4 the X3D 4.0 schema accepts") 
           std::string::npos);
     outs.push_back(out);
   }
-  auto [ok, log] = validate(outs, tmp.path);
+  auto [ok, log] = validateX3d4(outs, tmp.path);
   INFO(log.substr(0, 4000));
   for (const fs::path& f : outs) CHECK_MESSAGE(ok[f.string()], f.string());
 }

@@ -16,6 +16,7 @@
 
 #include "tests/support/paths.h"
 #include "tests/support/run_command.h"
+#include "tests/support/xmllint.h"
 
 using hanim::test::runHanim;
 using hanim::test::shellQuote;
@@ -23,54 +24,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("hanim_x3d4_schema_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
+using hanim::test::countOf;
+using hanim::test::haveXmllint;
+using hanim::test::slurp;
+using hanim::test::validateX3d4;
+
+struct TempDir : hanim::test::ScratchDir {
+  TempDir() : ScratchDir("hanim_x3d4_schema") {}
 };
-
-fs::path schema() { return hanim::test::sharedDir() / "reference" / "x3d-schema" / "x3d-4.0.xsd"; }
-
-bool haveXmllint() {
-  return std::system("command -v xmllint >/dev/null 2>&1") == 0 && fs::exists(schema());
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// xmllint's verdict per file (one run: loading the schema is the slow part), and its messages.
-std::pair<std::map<std::string, bool>, std::string> validate(const std::vector<fs::path>& files,
-                                                             const fs::path& dir) {
-  std::map<std::string, bool> ok;
-  if (files.empty()) return {ok, ""};
-  fs::path log = dir / "xmllint.log";
-  std::string cmd = "xmllint --noout --nonet --schema " + shellQuote(schema().string());
-  for (const fs::path& f : files) cmd += " " + shellQuote(f.string());
-  cmd += " >" + shellQuote(log.string()) + " 2>&1";
-  (void)std::system(cmd.c_str());
-  std::string all = slurp(log);
-  std::stringstream in(all);
-  for (std::string line; std::getline(in, line);) {
-    for (const fs::path& f : files) {
-      if (line == f.string() + " validates") ok[f.string()] = true;
-      if (line == f.string() + " fails to validate") ok[f.string()] = false;
-    }
-  }
-  return {ok, all};
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
 
 // Every DEF='…' value of an XML file, with how often it occurs.
 std::map<std::string, int> defs(const std::string& xml) {
@@ -210,13 +171,14 @@ TEST_CASE("export: BoxMan's Viewpoints in viewpoints and H3D's FontStyle.renderT
   // Every Viewpoint of the humanoid's viewpoints now sits in an HAnimSite of that list.
   const int viewpoints = j["viewpointsWrapped"];
   CHECK(viewpoints >= 1);
-  CHECK(count(text, "<Viewpoint") == count(original, "<Viewpoint"));
-  CHECK(count(text, "_view' containerField='viewpoints'") == static_cast<std::size_t>(viewpoints));
+  CHECK(countOf(text, "<Viewpoint") == countOf(original, "<Viewpoint"));
+  CHECK(countOf(text, "_view' containerField='viewpoints'") ==
+        static_cast<std::size_t>(viewpoints));
   // renderType is no X3D field: gone from FontStyle, its value kept as metadata.
   CHECK(text.find("renderType='") == std::string::npos);
-  CHECK(count(text, "<MetadataString name='renderType'") == count(original, "renderType="));
-  CHECK(j["fieldsAsMetadata"] == count(original, "renderType="));
-  auto [ok, log] = validate({out}, tmp.path);
+  CHECK(countOf(text, "<MetadataString name='renderType'") == countOf(original, "renderType="));
+  CHECK(j["fieldsAsMetadata"] == countOf(original, "renderType="));
+  auto [ok, log] = validateX3d4({out}, tmp.path);
   INFO(log.substr(0, 3000));
   CHECK(ok[out.string()]);
 }
@@ -241,7 +203,7 @@ TEST_CASE("export: CADLayer.visible in its X3D 3 list form becomes one flag, the
                    "in X3D 4.0: written as one value, the 3 values kept") != std::string::npos);
   CHECK(r.err.find("layer.x3dv:13:23: warning: CADLayer.visible is MFBool") != std::string::npos);
   if (!haveXmllint()) return;
-  auto [ok, log] = validate({out}, tmp.path);
+  auto [ok, log] = validateX3d4({out}, tmp.path);
   INFO(log);
   CHECK(ok[out.string()]);
 }
@@ -262,7 +224,7 @@ TEST_CASE("export: a DEF in a PROTO body and the same DEF on an instance get uni
   CHECK(text.find("<ProtoInstance name='Clock' DEF='TS_2'") != std::string::npos);
   CHECK(text.find("<ROUTE fromNode='TS_2' fromField='fraction' toNode='PI2'") != std::string::npos);
   if (!haveXmllint()) return;
-  auto [ok, log] = validate({out}, tmp.path);
+  auto [ok, log] = validateX3d4({out}, tmp.path);
   INFO(log);
   CHECK(ok[out.string()]);
 }
@@ -295,11 +257,11 @@ TEST_CASE("export: Groups and other nodes in an H-Anim 1.1 humanoidBody, upgrade
     CHECK(text.find(
               "<HAnimSite DEF='hanim_Front_view' name='Front_view' containerField='viewpoints'>") !=
           std::string::npos);
-    CHECK(count(text, "<Shape") == 2);
+    CHECK(countOf(text, "<Shape") == 2);
   }
   CHECK(slurp(direct) == slurp(twice));
   if (!haveXmllint()) return;
-  auto [ok, log] = validate({up, twice, direct}, tmp.path);
+  auto [ok, log] = validateX3d4({up, twice, direct}, tmp.path);
   INFO(log);
   for (const fs::path& f : {up, twice, direct}) CHECK_MESSAGE(ok[f.string()], f.string());
 }
@@ -334,7 +296,7 @@ TEST_CASE("export of an H-Anim 1.1 PROTO humanoid writes what upgrade then expor
     outs.push_back(one);
   }
   if (!haveXmllint()) return;
-  auto [ok, log] = validate(outs, tmp.path);
+  auto [ok, log] = validateX3d4(outs, tmp.path);
   INFO(log.substr(0, 3000));
   for (const fs::path& f : outs) CHECK_MESSAGE(ok[f.string()], f.string());
 }
@@ -381,7 +343,7 @@ TEST_CASE("export of every X3D and VRML file of the corpus validates against the
                       << unreadable.size());
   for (const std::string& f : unreadable) MESSAGE("input errors, --allow-errors: " << f);
   CHECK(outs.size() >= 150);
-  auto [ok, log] = validate(outs, tmp.path);
+  auto [ok, log] = validateX3d4(outs, tmp.path);
   std::vector<std::string> failed;
   for (const fs::path& f : outs) {
     const KnownFailure* known = knownFailure(sourceOf[f.string()]);
