@@ -50,7 +50,7 @@ class Solver {
  public:
   explicit Solver(const Humanoid& h)
       : h_(h),
-        model_(ik::makeIkModel(h, {.rootRotation = true, .rootTranslation = true})),
+        model_(ik::makeIkModel(h, {.joints = {}, .rootRotation = true, .rootTranslation = true})),
         data_(ik::makeIkData(model_)) {}
 
   ik::IkResult solve(const Pose& start, const std::vector<ik::Task>& tasks) {
@@ -285,14 +285,14 @@ DemoMotion makeDemoMotion(const Humanoid& h, const DemoOptions& options) {
     // below its standing height plus a lift that peaks mid-swing (the root is lower than
     // standing while the legs are apart, and straight-legged avatars would skim the floor).
     const ik::Effector& swingAnkle = want == 0 ? feet.right[0] : feet.left[0];
-    const int swingKnee = want == 0 ? rKnee : lKnee;
+    const int swingJoint = want == 0 ? rKnee : lKnee;
     const double swing = want == 0 ? 2 * u : 2 * u - 1;  // progress of the swing, 0 to 1
     const double clear = (want == 0 ? restFeet[2].y() : restFeet[0].y()) +
                          kLift * body.hipHeight * std::sin(kPi * swing);
-    const Vec3 kneeAxis = ik::jointLocalAxis(h, pose, swingKnee, body.left);
+    const Vec3 kneeAxis = ik::jointLocalAxis(h, pose, swingJoint, body.left);
     for (int k = 0; k < 100 && ik::effectorPosition(h, pose, swingAnkle).y() < clear; ++k)
-      pose.rotation[swingKnee] =
-          (pose.rotation[swingKnee] * Quat(Eigen::AngleAxisd(0.01, kneeAxis))).normalized();
+      pose.rotation[swingJoint] =
+          (pose.rotation[swingJoint] * Quat(Eigen::AngleAxisd(0.01, kneeAxis))).normalized();
     append(pose);
   }
   out.walkAdvance = (ik::effectorPosition(h, pose, rootCentre) - start).dot(body.forward);

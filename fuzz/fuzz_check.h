@@ -10,9 +10,21 @@
 #include <vector>
 
 #include "parser/diagnostic.h"
+#include "parser/read.h"
 #include "parser/scene.h"
 
 namespace hanim::fuzz {
+
+// The round-trip targets' reader limits: deep and long enough for real files, never a file
+// read from disk.
+inline parser::ReadOptions roundTripReadOptions() {
+  parser::ReadOptions options;
+  options.limits.maxNestingDepth = 200;
+  options.limits.maxTokens = 1000 * 1000;
+  options.limits.maxProtoDepth = 16;
+  options.resolveExternProtos = false;  // the fuzzer must not read files
+  return options;
+}
 
 [[noreturn]] inline void fail(const char* what, const parser::Diagnostic* d = nullptr) {
   std::fprintf(stderr, "fuzz invariant failed: %s\n", what);

@@ -9,23 +9,10 @@
 #include "parser/scene_compare.h"
 #include "parser/write.h"
 
-namespace {
-
-hanim::parser::ReadOptions fuzzOptions() {
-  hanim::parser::ReadOptions options;
-  options.limits.maxNestingDepth = 200;
-  options.limits.maxTokens = 1000 * 1000;
-  options.limits.maxProtoDepth = 16;
-  options.resolveExternProtos = false;  // the fuzzer must not read files
-  return options;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace hanim::parser;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  static const ReadOptions options = fuzzOptions();
+  static const ReadOptions options = hanim::fuzz::roundTripReadOptions();
   // The first byte picks the reader, as the corpus is sorted: '<' XML, anything else classic.
   const bool xml = size > 0 && data[0] == '<';
   const std::string name = xml ? "fuzz.x3d" : "fuzz.x3dv";

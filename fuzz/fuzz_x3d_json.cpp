@@ -8,23 +8,10 @@
 #include "parser/scene_compare.h"
 #include "parser/write.h"
 
-namespace {
-
-hanim::parser::ReadOptions fuzzOptions() {
-  hanim::parser::ReadOptions options;
-  options.limits.maxNestingDepth = 200;
-  options.limits.maxTokens = 1000 * 1000;
-  options.limits.maxProtoDepth = 16;
-  options.resolveExternProtos = false;  // the fuzzer must not read files
-  return options;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace hanim::parser;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  static const ReadOptions options = fuzzOptions();
+  static const ReadOptions options = hanim::fuzz::roundTripReadOptions();
   static const std::string name = "fuzz.x3dj";
   ReadResult r = readJson(text, name, options);
   hanim::fuzz::checkDiagnostics(r.diagnostics, text, name, false);

@@ -1,6 +1,7 @@
 #include "ik/body_frame.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "hanim/forward_kinematics.h"
@@ -37,20 +38,14 @@ BodyFrame bodyFrame(const Humanoid& h, const Pose& pose) {
   side -= side.dot(f.up) * f.up;
   if (side.norm() > 1e-9) {
     f.left = side.normalized();
-    f.fromJoints = true;
   } else {
     f.left = (f.left - f.left.dot(f.up) * f.up).normalized();
   }
   f.forward = f.left.cross(f.up);
   f.floor = std::numeric_limits<double>::infinity();
   for (const Vec3& c : g.worldCenters) f.floor = std::min(f.floor, c.y());
-  f.kneeHeight = meanHeight(h, g, "l_knee", "r_knee") - f.floor;
-  f.hipHeight = meanHeight(h, g, "l_hip", "r_hip") - f.floor;
-  for (int j = 0; j < h.jointCount(); ++j)
-    if (h.parents[j] < 0) {
-      f.rootHeight = g.worldCenters[j].y() - f.floor;
-      break;
-    }
+  const double hips = meanHeight(h, g, "l_hip", "r_hip");
+  if (!std::isnan(hips)) f.hipHeight = hips - f.floor;
   return f;
 }
 

@@ -69,104 +69,117 @@ double degreesFromHorizontal(const Vec3& a) {
   return std::asin(std::fabs(a.normalized().y())) * 180 / std::numbers::pi;
 }
 
-// What demo.x3d must show, whatever the figure: the feet planted while sitting, reaching and
-// standing up (between frames too); seated with the thighs near horizontal; the right hand on
-// the reported target; a walk whose support foot does not slide, with the feet taking turns,
-// nothing below the floor, and the root moving the way the feet point.
-void checkDemoPromises(const DemoRun& r) {
-  INFO(r.err);
-  REQUIRE(r.exitCode == 0);
-  parser::ReadResult file = parser::readScene((r.dir / "demo.x3d").string());
-  REQUIRE(file.ok());
-  Result<Humanoid> built = buildHumanoid(file.scene);
-  REQUIRE(built.ok());
-  const Humanoid& h = built.value;
-  Result<std::vector<anim::Clip>> clips = anim::extractClips(file.scene, h);
-  // The demo's clip, after any the input had (CesiumMan walks on its own).
-  const int demo = anim::findClip(clips.value, "Demo");
-  REQUIRE(demo >= 0);
-  const anim::Clip& clip = clips.value[demo];
-  CHECK(clip.timing.loop);
-
+// demo.x3d read back: its humanoid, the demo's clip and the report's phases.
+struct DemoFile {
+  parser::ReadResult file;
+  Humanoid h;
+  anim::Clip clip;
   std::map<std::string, std::pair<double, double>> phase;
-  for (const auto& p : r.report["phases"]) phase[p["name"]] = {p["start"], p["end"]};
-  REQUIRE(phase.count("sit") == 1);
-  REQUIRE(phase.count("walk") == 1);
+  std::vector<ik::Effector> feet;  // ankles (left, right), then heel/midfoot/toe joints
+  ik::Effector root;
+  Pose rest;
+  double floor = 0, height = 0;
 
-  const char* const lHeel[] = {"l_tarsometatarsal_2", "l_subtalar", "l_metatarsophalangeal_2"};
-  const char* const rHeel[] = {"r_tarsometatarsal_2", "r_subtalar", "r_metatarsophalangeal_2"};
-  const ik::Effector feet[] = {effector(h, {"l_talocrural"}), effector(h, {"r_talocrural"}),
-                               effector(h, {lHeel[0], lHeel[1], lHeel[2]}),
-                               effector(h, {rHeel[0], rHeel[1], rHeel[2]})};
-  const ik::Effector root = ik::jointCentre(h, 0);
-  const Pose rest = restPose(h);
-  auto at = [&](double t) {
+  Pose at(double t) const {
     Pose p = rest;
     anim::sampleClip(h, clip, t, p);
     return p;
-  };
+  }
+  Vec3 position(const Pose& p, const ik::Effector& e) const {
+    return ik::effectorPosition(h, p, e);
+  }
+};
 
-  // Sitting, reaching and standing up: the feet stay planted, between frames too.
-  const double seatedEnd = phase["stand"].second;
+DemoFile readDemo(const DemoRun& r) {
+  DemoFile d;
+  d.file = parser::readScene((r.dir / "demo.x3d").string());
+  REQUIRE(d.file.ok());
+  Result<Humanoid> built = buildHumanoid(d.file.scene);
+  REQUIRE(built.ok());
+  d.h = built.value;
+  Result<std::vector<anim::Clip>> clips = anim::extractClips(d.file.scene, d.h);
+  // The demo's clip, after any the input had (CesiumMan walks on its own).
+  const int demo = anim::findClip(clips.value, "Demo");
+  REQUIRE(demo >= 0);
+  d.clip = clips.value[demo];
+  for (const auto& p : r.report["phases"]) d.phase[p["name"]] = {p["start"], p["end"]};
+  REQUIRE(d.phase.count("sit") == 1);
+  REQUIRE(d.phase.count("walk") == 1);
+  d.feet = {effector(d.h, {"l_talocrural"}), effector(d.h, {"r_talocrural"}),
+            effector(d.h, {"l_tarsometatarsal_2", "l_subtalar", "l_metatarsophalangeal_2"}),
+            effector(d.h, {"r_tarsometatarsal_2", "r_subtalar", "r_metatarsophalangeal_2"})};
+  d.root = ik::jointCentre(d.h, 0);
+  d.rest = restPose(d.h);
+  d.floor = d.position(d.rest, d.feet[2]).y();
+  double top = d.floor;
+  for (int j = 0; j < d.h.jointCount(); ++j)
+    top = std::max(top, d.position(d.rest, ik::jointCentre(d.h, j)).y());
+  d.height = top - d.floor;
+  return d;
+}
+
+// Sitting, reaching and standing up: the feet stay planted, between frames too.
+void checkFeetPlantedWhileSeated(const DemoFile& d) {
+  const double seatedEnd = d.phase.at("stand").second;
   double drift = 0;
   double frameDrift = 0;
   for (int k = 0; k / 90.0 <= seatedEnd; ++k) {
-    const double t = k / 90.0;
-    for (const ik::Effector& f : feet) {
-      const double d =
-          (ik::effectorPosition(h, at(t), f) - ik::effectorPosition(h, rest, f)).norm();
-      drift = std::max(drift, d);
-      if (k % 3 == 0) frameDrift = std::max(frameDrift, d);  // every third sample is a frame
+    const Pose p = d.at(k / 90.0);
+    for (const ik::Effector& f : d.feet) {
+      const double dist = (d.position(p, f) - d.position(d.rest, f)).norm();
+      drift = std::max(drift, dist);
+      if (k % 3 == 0) frameDrift = std::max(frameDrift, dist);  // every third sample is a frame
     }
   }
   MESSAGE("feet moved at most " << frameDrift * 1000 << " mm at frames, " << drift * 1000
                                 << " mm between frames, while sitting and reaching");
   CHECK(frameDrift < 0.0005);  // IK holds them at every frame...
   CHECK(drift < 0.005);        // ...and interpolating between frames keeps them close
+}
 
-  // Seated: the thighs within 15° of horizontal, the shins within 15° of vertical, the root
-  // well below its standing height.
-  const Pose seated = at(phase["sit"].second);
+// Seated: the thighs within 15° of horizontal, the shins within 15° of vertical, the root
+// well below its standing height.
+void checkSeatedPose(const DemoFile& d) {
+  const Pose seated = d.at(d.phase.at("sit").second);
   for (const char* side : {"l_", "r_"}) {
     const auto at = [&](const char* joint) {
-      return ik::effectorPosition(h, seated, effector(h, {(std::string(side) + joint).c_str()}));
+      return d.position(seated, effector(d.h, {(std::string(side) + joint).c_str()}));
     };
     CAPTURE(std::string(side));
     CHECK(degreesFromHorizontal(at("knee") - at("hip")) < 15);
     CHECK(degreesFromHorizontal(at("knee") - at("talocrural")) > 75);
   }
-  const double standing = ik::effectorPosition(h, rest, root).y();
-  const double floor = ik::effectorPosition(h, rest, feet[2]).y();
-  CHECK(ik::effectorPosition(h, seated, root).y() - floor < 0.75 * (standing - floor));
+  const double standing = d.position(d.rest, d.root).y();
+  CHECK(d.position(seated, d.root).y() - d.floor < 0.75 * (standing - d.floor));
+}
 
-  // The right hand on the target at the end of the reach.
-  const auto& tj = r.report["reach_target"];
+// The right hand on the target at the end of the reach.
+void checkReach(const DemoFile& d, const nlohmann::json& report) {
+  const auto& tj = report["reach_target"];
   const Vec3 target(tj[0], tj[1], tj[2]);
-  const Vec3 hand = ik::effectorPosition(h, at(phase["reach"].second), effector(h, {"r_wrist"}));
+  const Vec3 hand = d.position(d.at(d.phase.at("reach").second), effector(d.h, {"r_wrist"}));
   CHECK((hand - target).norm() < 0.005);
+}
 
-  // Walking: a foot is on the ground when its ankle is low and keeps its height from one frame
-  // to the next for at least three frames. Within each such stretch it must not move
-  // horizontally either (no sliding), and the feet take turns: each has several stretches.
-  const auto [w0, w1] = phase["walk"];
+// Walking: a foot is on the ground when its ankle is low and keeps its height from one frame
+// to the next for at least three frames. Within each such stretch it must not move
+// horizontally either (no sliding), and the feet take turns: each has several stretches.
+void checkSupportFeet(const DemoFile& d) {
+  const auto [w0, w1] = d.phase.at("walk");
   std::vector<std::array<Vec3, 2>> ankles;
   double ground[2] = {1e9, 1e9};
   for (double t = w0; t <= w1; t += 1.0 / 30) {
-    const Pose p = at(t);
-    ankles.push_back({ik::effectorPosition(h, p, feet[0]), ik::effectorPosition(h, p, feet[1])});
+    const Pose p = d.at(t);
+    ankles.push_back({d.position(p, d.feet[0]), d.position(p, d.feet[1])});
     for (int f = 0; f < 2; ++f) ground[f] = std::min(ground[f], ankles.back()[f].y());
   }
-  double top = floor;
-  for (int j = 0; j < h.jointCount(); ++j)
-    top = std::max(top, ik::effectorPosition(h, rest, ik::jointCentre(h, j)).y());
-  const double height = top - floor;
   double slide = 0;
   int planted[2] = {0, 0};  // frame pairs in which the foot is on the ground
   for (std::size_t i = 1; i < ankles.size(); ++i)
     for (int f = 0; f < 2; ++f) {
       const Vec3& a = ankles[i - 1][f];
       const Vec3& b = ankles[i][f];
-      const double up = ik::effectorPosition(h, rest, feet[f]).y() + 0.02 * height;
+      const double up = d.position(d.rest, d.feet[f]).y() + 0.02 * d.height;
       const bool down = a.y() < up && b.y() < up && std::fabs(a.y() - b.y()) < 0.0001;
       if (!down) continue;
       ++planted[f];
@@ -176,19 +189,39 @@ void checkDemoPromises(const DemoRun& r) {
                                           << planted[0] << " left, " << planted[1] << " right");
   CHECK(slide < 0.001);
   // Nothing goes into the floor: the ankles stay above the heel's standing height.
-  CHECK(ground[0] > ik::effectorPosition(h, rest, feet[2]).y());
-  CHECK(ground[1] > ik::effectorPosition(h, rest, feet[3]).y());
+  CHECK(ground[0] > d.position(d.rest, d.feet[2]).y());
+  CHECK(ground[1] > d.position(d.rest, d.feet[3]).y());
   CHECK(planted[0] >= 10);
   CHECK(planted[1] >= 10);
-  // Forward is where the left foot points: from the ankle to the midfoot or toe joint.
-  Vec3 forward = ik::effectorPosition(h, rest, feet[2]) - ik::effectorPosition(h, rest, feet[0]);
+}
+
+// The root moves the way the left foot points: from the ankle to the midfoot or toe joint.
+void checkWalksForward(const DemoFile& d) {
+  const auto [w0, w1] = d.phase.at("walk");
+  Vec3 forward = d.position(d.rest, d.feet[2]) - d.position(d.rest, d.feet[0]);
   forward.y() = 0;
   forward.normalize();
-  const Vec3 moved = ik::effectorPosition(h, at(w1), root) - ik::effectorPosition(h, at(w0), root);
+  const Vec3 moved = d.position(d.at(w1), d.root) - d.position(d.at(w0), d.root);
   MESSAGE("the root moved " << moved.transpose() << " while walking; forward "
                             << forward.transpose());
-  CHECK(moved.dot(forward) > 0.5 * height);
+  CHECK(moved.dot(forward) > 0.5 * d.height);
   CHECK(moved.dot(forward) > 0.9 * moved.norm());
+}
+
+// What demo.x3d must show, whatever the figure: the feet planted while sitting, reaching and
+// standing up (between frames too); seated with the thighs near horizontal; the right hand on
+// the reported target; a walk whose support foot does not slide, with the feet taking turns,
+// nothing below the floor, and the root moving the way the feet point.
+void checkDemoPromises(const DemoRun& r) {
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  const DemoFile d = readDemo(r);
+  CHECK(d.clip.timing.loop);
+  checkFeetPlantedWhileSeated(d);
+  checkSeatedPose(d);
+  checkReach(d, r.report);
+  checkSupportFeet(d);
+  checkWalksForward(d);
 }
 
 bool haveGltfCorpus() {

@@ -182,8 +182,9 @@ TEST_CASE("check: exit codes, --strict, --verbose and --json") {
   auto brief = runHanim("check " + course);
   CHECK(brief.out.find("23 notes (--verbose lists them)") != std::string::npos);
   auto verbose = runHanim("check --verbose " + course);
-  CHECK(verbose.out.find("note: joint name 'POIGNET_D.' is a course name (read as r_radiocarpal)") !=
-        std::string::npos);
+  CHECK(
+      verbose.out.find("note: joint name 'POIGNET_D.' is a course name (read as r_radiocarpal)") !=
+      std::string::npos);
   CHECK(verbose.out.find("notes (--verbose") == std::string::npos);
   auto j = runHanim("check --json " + shellQuote(model("loa1_humanoid.x3d")));
   REQUIRE(j.exitCode == 0);

@@ -160,92 +160,71 @@ Vec3 jointAt(const Humanoid& h, const Pose& pose, const char* name) {
   return test::worldJointCentre(h, pose, name);
 }
 
-}  // namespace
+// The course skeleton with a clip: a 2 s loop bending the left elbow (COUDE G.) from 0 to
+// -1.5 rad about X at 1 s and back.
+void writeSwingModel(const std::string& model) {
+  std::ifstream in(test::sourceDir() / "models/course_skeleton.x3d");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t end = text.rfind("</Scene>");
+  REQUIRE(end != std::string::npos);
+  text.insert(end,
+              "<TimeSensor DEF='Swing' cycleInterval='2' loop='true'/>\n"
+              "<OrientationInterpolator DEF='SwingElbow' key='0 0.5 1' "
+              "keyValue='1 0 0 0, 1 0 0 -1.5, 1 0 0 0'/>\n"
+              "<ROUTE fromNode='Swing' fromField='fraction_changed' toNode='SwingElbow' "
+              "toField='set_fraction'/>\n"
+              "<ROUTE fromNode='SwingElbow' fromField='value_changed' toNode='hanim_COUDE_G' "
+              "toField='set_rotation'/>\n");
+  std::ofstream(model) << text;
+}
 
-TEST_CASE(kPlayCase) {
-  if (const char* script = std::getenv(kChildVariable)) runChild(script);
-  const auto dir = std::filesystem::path(HANIM_BINARY_DIR) / "test_output" / "viewer";
-  std::filesystem::create_directories(dir);
-  auto out = [&](const char* name) {
-    const std::string p = (dir / name).string();
-    std::filesystem::remove(p);
-    return p;
-  };
-  // The course skeleton with a clip: a 2 s loop bending the left elbow (COUDE G.) from 0 to
-  // -1.5 rad about X at 1 s and back.
-  const std::string model = out("view_swing.x3d");
-  {
-    std::ifstream in(test::sourceDir() / "models/course_skeleton.x3d");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::size_t end = text.rfind("</Scene>");
-    REQUIRE(end != std::string::npos);
-    text.insert(end,
-                "<TimeSensor DEF='Swing' cycleInterval='2' loop='true'/>\n"
-                "<OrientationInterpolator DEF='SwingElbow' key='0 0.5 1' "
-                "keyValue='1 0 0 0, 1 0 0 -1.5, 1 0 0 0'/>\n"
-                "<ROUTE fromNode='Swing' fromField='fraction_changed' toNode='SwingElbow' "
-                "toField='set_fraction'/>\n"
-                "<ROUTE fromNode='SwingElbow' fromField='value_changed' toNode='hanim_COUDE_G' "
-                "toField='set_rotation'/>\n");
-    std::ofstream(model) << text;
-  }
-  const test::LoadedModel loaded = test::loadModel(model);
-  const Humanoid& h = loaded.humanoid;
-  // At 1 s the clip holds the elbow at -1.5 rad (the file's middle key): the pose the drags
-  // start from. The targets are computed from it here, before the window runs.
-  Pose atOne = restPose(h);
-  atOne.rotation[h.findJoint("COUDE_G.")] = quaternionFromAxisAngle(1, 0, 0, -1.5);
-  const Vec3 wristTarget = jointAt(h, atOne, "POIGNET_G.") + Vec3(0.05, 0.10, 0.10);
-  const Vec3 wristStart = jointAt(h, atOne, "POIGNET_G.");
+// What the window's script writes: screenshots, poses, keys and the saved animation.
+struct PlayOutputs {
+  std::string shot0, shot1, played, atOne, dragged, crouched, key0, key1, animation;
+};
 
-  const std::string shot0 = out("view_play_0.png"), shot1 = out("view_play_1.png");
-  const std::string posePlayed = out("view_played.json"), poseOne = out("view_at_one.json");
-  const std::string poseDragged = out("view_dragged.json"), poseCrouched = out("view_crouch.json");
-  const std::string key0 = out("view_key0.json"), key1 = out("view_key1.json");
-  const std::string animation = out("view_keys.x3d");
-  const std::string script = (dir / "view_play_script.txt").string();
-  {
-    std::ofstream s(script);
-    s << "wait 300\nclip Swing\ntime 0\nwait 100\nscreenshot " << shot0 << "\n"
-      << "play\nwait 600\npause\nscreenshot " << shot1 << "\nsave " << posePlayed << "\n"
-      << "time 1\nsave " << poseOne << "\nclip none\n"
-      << "select POIGNET_G.\nfeet off\ndrag " << wristTarget.x() << ' ' << wristTarget.y() << ' '
-      << wristTarget.z() << "\nsave " << poseDragged << "\n";
-    // The root 10 cm down with the feet held: the legs must bend.
-    const Vec3 rootStart = jointAt(h, atOne, "humanoid_root");  // the wrist drag does not move it
-    s << "select humanoid_root\nfeet on\ndrag " << rootStart.x() << ' ' << rootStart.y() - 0.1 << ' '
-      << rootStart.z() << "\nsave " << poseCrouched << "\n"
-      << "time 0\nkey\nsave " << key0 << "\n"
-      << "select COUDE_G.\nset x -45\ntime 2\nkey\nsave " << key1 << "\n"
-      << "save-animation " << animation << "\nquit\n";
-  }
-  const std::optional<int> code = test::runCaseUnderXvfb(
-      kPlayCase,
-      {std::string(kChildVariable) + "=" + script, std::string(kModelVariable) + "=" + model});
-  if (!code) return;
-  REQUIRE(*code == 0);  // every script line worked and the window closed cleanly
+// Play, pause, the slider at 1 s, a wrist drag (feet free), a root drag 10 cm down (feet
+// held: the legs must bend), two keys and the animation saved.
+void writePlayScript(const std::string& script, const PlayOutputs& o, const Vec3& wristTarget,
+                     const Vec3& rootStart) {
+  std::ofstream s(script);
+  s << "wait 300\nclip Swing\ntime 0\nwait 100\nscreenshot " << o.shot0 << "\n"
+    << "play\nwait 600\npause\nscreenshot " << o.shot1 << "\nsave " << o.played << "\n"
+    << "time 1\nsave " << o.atOne << "\nclip none\n"
+    << "select POIGNET_G.\nfeet off\ndrag " << wristTarget.x() << ' ' << wristTarget.y() << ' '
+    << wristTarget.z() << "\nsave " << o.dragged << "\n"
+    << "select humanoid_root\nfeet on\ndrag " << rootStart.x() << ' ' << rootStart.y() - 0.1 << ' '
+    << rootStart.z() << "\nsave " << o.crouched << "\n"
+    << "time 0\nkey\nsave " << o.key0 << "\n"
+    << "select COUDE_G.\nset x -45\ntime 2\nkey\nsave " << o.key1 << "\n"
+    << "save-animation " << o.animation << "\nquit\n";
+}
 
-  // Playing changed the picture over time, and the pose: the elbow left 0.
+// Playing changed the picture over time, and the pose: the elbow left 0; the time slider at
+// 1 s gives the middle key exactly.
+void checkPlayback(const Humanoid& h, const PlayOutputs& o, const Pose& atOne) {
   std::string error;
-  const Image a = readPng(shot0, &error), b = readPng(shot1, &error);
+  const Image a = readPng(o.shot0, &error), b = readPng(o.shot1, &error);
   REQUIRE_MESSAGE(error.empty(), error);
   CHECK(changedPixels(a, b) > 50);
   const int elbow = h.findJoint("COUDE_G.");
-  const double played = readPose(h, posePlayed).rotation[elbow].angularDistance(Quat::Identity());
+  const double played = readPose(h, o.played).rotation[elbow].angularDistance(Quat::Identity());
   CHECK(played > 0.1);
-  // The time slider at 1 s: the middle key exactly.
-  CHECK(readPose(h, poseOne).rotation[elbow].angularDistance(atOne.rotation[elbow]) < 1e-3);
+  CHECK(readPose(h, o.atOne).rotation[elbow].angularDistance(atOne.rotation[elbow]) < 1e-3);
+}
 
-  // Dragging the wrist: it went (nearly) to the dragger.
-  const Pose dragged = readPose(h, poseDragged);
+// The wrist went (nearly) to the dragger; the root dragged down with the feet fixed went
+// down, and the ankles stayed.
+void checkDrags(const Humanoid& h, const PlayOutputs& o, const Vec3& wristStart,
+                const Vec3& wristTarget) {
+  const Pose dragged = readPose(h, o.dragged);
   const double before = (wristStart - wristTarget).norm();
   const double after = (jointAt(h, dragged, "POIGNET_G.") - wristTarget).norm();
   INFO("wrist distance to the dragger: before ", before, " after ", after);
   CHECK(before > 0.14);
   CHECK(after < 0.01);
 
-  // The root dragged down with the feet fixed: the root went down, the ankles stayed.
-  const Pose crouched = readPose(h, poseCrouched);
+  const Pose crouched = readPose(h, o.crouched);
   const Vec3 rootBefore = jointAt(h, dragged, "humanoid_root");
   const Vec3 rootAfter = jointAt(h, crouched, "humanoid_root");
   CHECK(rootAfter.y() == doctest::Approx(rootBefore.y() - 0.1).epsilon(0.01));
@@ -253,10 +232,13 @@ TEST_CASE(kPlayCase) {
     CAPTURE(ankle);
     CHECK((jointAt(h, crouched, ankle) - jointAt(h, dragged, ankle)).norm() < 2e-3);
   }
+}
 
-  // The keys, saved as an animation, read back as a clip that passes through them.
-  const Pose k0 = readPose(h, key0), k1 = readPose(h, key1);
-  const test::LoadedModel written = test::loadModel(animation);
+// The keys, saved as an animation, read back as a clip that passes through them.
+void checkSavedKeys(const Humanoid& h, const PlayOutputs& o) {
+  const int elbow = h.findJoint("COUDE_G.");
+  const Pose k0 = readPose(h, o.key0), k1 = readPose(h, o.key1);
+  const test::LoadedModel written = test::loadModel(o.animation);
   Result<std::vector<anim::Clip>> clips = anim::extractClips(written.scene, written.humanoid);
   const anim::Clip* keyed = nullptr;
   for (const anim::Clip& c : clips.value)
@@ -278,6 +260,44 @@ TEST_CASE(kPlayCase) {
   CHECK(mid.rotation[elbow].angularDistance(k0.rotation[elbow].slerp(0.5, k1.rotation[elbow])) <
         1e-5);
   CHECK(k0.rotation[elbow].angularDistance(k1.rotation[elbow]) > 0.3);  // the key changed it
+}
+
+}  // namespace
+
+TEST_CASE(kPlayCase) {
+  if (const char* script = std::getenv(kChildVariable)) runChild(script);
+  const auto dir = std::filesystem::path(HANIM_BINARY_DIR) / "test_output" / "viewer";
+  std::filesystem::create_directories(dir);
+  auto out = [&](const char* name) {
+    const std::string p = (dir / name).string();
+    std::filesystem::remove(p);
+    return p;
+  };
+  const std::string model = out("view_swing.x3d");
+  writeSwingModel(model);
+  const test::LoadedModel loaded = test::loadModel(model);
+  const Humanoid& h = loaded.humanoid;
+  // At 1 s the clip holds the elbow at -1.5 rad (the file's middle key): the pose the drags
+  // start from. The targets are computed from it here, before the window runs.
+  Pose atOne = restPose(h);
+  atOne.rotation[h.findJoint("COUDE_G.")] = quaternionFromAxisAngle(1, 0, 0, -1.5);
+  const Vec3 wristStart = jointAt(h, atOne, "POIGNET_G.");
+  const Vec3 wristTarget = wristStart + Vec3(0.05, 0.10, 0.10);
+  const Vec3 rootStart = jointAt(h, atOne, "humanoid_root");  // the wrist drag does not move it
+
+  const PlayOutputs o{out("view_play_0.png"),  out("view_play_1.png"),   out("view_played.json"),
+                      out("view_at_one.json"), out("view_dragged.json"), out("view_crouch.json"),
+                      out("view_key0.json"),   out("view_key1.json"),    out("view_keys.x3d")};
+  const std::string script = (dir / "view_play_script.txt").string();
+  writePlayScript(script, o, wristTarget, rootStart);
+  const std::optional<int> code = test::runCaseUnderXvfb(
+      kPlayCase,
+      {std::string(kChildVariable) + "=" + script, std::string(kModelVariable) + "=" + model});
+  if (!code) return;
+  REQUIRE(*code == 0);  // every script line worked and the window closed cleanly
+  checkPlayback(h, o, atOne);
+  checkDrags(h, o, wristStart, wristTarget);
+  checkSavedKeys(h, o);
 }
 
 }  // namespace hanim::viewer
