@@ -12,15 +12,12 @@ namespace hanim::ik {
 struct BodyFrame {
   // Unit and orthonormal, world space: forward = left × up (+Z, +X, +Y for an H-Anim figure).
   Vec3 up = Vec3::UnitY(), forward = Vec3::UnitZ(), left = Vec3::UnitX();
-  double floor = 0;         // world height of the lowest joint centre (≈ the soles)
-  double kneeHeight = 0;    // mean knee centre height above `floor`
-  double hipHeight = 0;     // mean hip joint centre height above `floor`
-  double rootHeight = 0;    // root joint centre height above `floor`
-  bool fromJoints = false;  // false: no hips or shoulders to say left from right (axes kept)
+  double floor = 0;      // world height of the lowest joint centre (≈ the soles)
+  double hipHeight = 0;  // mean hip joint centre height above `floor` (0 without hips)
 };
 
 // Up is the humanoid's +Y in world space; left is from the right hip to the left hip (else the
-// right shoulder to the left one), made orthogonal to up. Heights are world Y values.
+// right shoulder to the left one), made orthogonal to up. Heights are along world Y.
 BodyFrame bodyFrame(const Humanoid& h, const Pose& pose);
 
 // `worldAxis` in joint j's own rotation frame at `pose`, so that multiplying the joint's
